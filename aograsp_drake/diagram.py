@@ -13,7 +13,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.primitives import ConstantValueSource, ConstantVectorSource
 
 from aograsp_drake.collision_check import EnvironmentCollisionChecker
-from aograsp_drake.grasping import make_point_scorer
+from aograsp_drake.grasping import make_policy_scorer
 from aograsp_drake.scenario import Scenario, ScenarioError
 from aograsp_drake.station import GRIPPER, OBJECT, PANDA, MakeStation, ObjectModel, make_arm_controller_plant
 from aograsp_drake.systems.episode_monitor import EpisodeMonitor, PartInfo
@@ -71,19 +71,10 @@ def _body_indices(plant, instance_name: str) -> list[int]:
 
 def MakePolicyScorer(scenario: Scenario):
     """The policy's point scorer; a missing or incompatible checkpoint is a scenario error."""
-    if scenario.policy.name == "aograsp":
-        from aograsp_drake.learning.checkpoint import CheckpointError
-        from aograsp_drake.learning.scorer import AOGraspNetworkScorer
-
-        try:
-            return AOGraspNetworkScorer.from_checkpoint(scenario.policy.checkpoint or None)
-        except CheckpointError as e:
-            raise ScenarioError(f"policy.checkpoint: {' '.join(str(e).split())}") from None
-    if scenario.policy.name == "rigid":
-        # The geometric search on 1024 random points, propagated to the rest by nearest
-        # neighbour: a quarter of the orientation searches of all 4096 (seconds per cloud).
-        return make_point_scorer("rigid", max_evaluated_points=1024)
-    return make_point_scorer(scenario.policy.name)
+    try:
+        return make_policy_scorer(scenario.policy.name, scenario.policy.checkpoint or None)
+    except ValueError as e:  # CheckpointError included
+        raise ScenarioError(f"policy.checkpoint: {' '.join(str(e).split())}") from None
 
 
 def _AddPerception(builder: DiagramBuilder, scenario: Scenario, station, meshcat: Meshcat | None):

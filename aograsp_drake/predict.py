@@ -110,14 +110,9 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     try:
         points = load_cloud(args.cloud)
-        if args.policy == "aograsp":
-            from aograsp_drake.learning.scorer import AOGraspNetworkScorer
+        from aograsp_drake.grasping import make_policy_scorer
 
-            scorer = AOGraspNetworkScorer.from_checkpoint(args.checkpoint)
-        else:
-            from aograsp_drake.grasping import make_point_scorer
-
-            scorer = make_point_scorer(args.policy)
+        scorer = make_policy_scorer(args.policy, args.checkpoint)
     except (CloudError, ValueError) as e:  # CheckpointError is a ValueError
         print(f"error: {' '.join(str(e).split())}", file=sys.stderr)
         return 2

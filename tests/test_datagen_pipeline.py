@@ -151,6 +151,16 @@ def test_interrupted_run_resumes_to_identical_files(tmp_path):
     assert (resumed / MANIFEST_NAME).read_bytes() == before
 
 
+def test_generating_a_split_category_by_category_keeps_every_shard_listed(tmp_path):
+    def units(categories):
+        return plan_units(tmp_path, "train", categories, 1, num_states=1, num_views=2, num_trials=20, seed=4)
+
+    generate(units(["Box"]), _run_config(units(["Box"])), workers=0, show_progress=False)
+    manifest = generate(units(["Safe"]), _run_config(units(["Safe"])), workers=0, show_progress=False)
+    assert [s["shard"] for s in manifest["shards"]] == ["Box_0_s00", "Safe_0_s00"]
+    assert manifest["splits"]["train"]["instances"] == ["Box:0", "Safe:0"]
+
+
 @pytest.mark.slow  # Ray's start-up: ~1-2 min on a busy 2-core machine
 def test_ray_backend_runs_the_same_work_function(tmp_path):
     ray = pytest.importorskip("ray")

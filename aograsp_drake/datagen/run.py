@@ -10,9 +10,7 @@ run writes the same manifest as an uninterrupted one.
 from __future__ import annotations
 
 import collections
-import concurrent.futures
 import dataclasses as dc
-import multiprocessing
 import os
 import time
 from pathlib import Path
@@ -20,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from aograsp_drake.datagen import DATAGEN_VERSION
+from aograsp_drake.parallel import map_unordered, single_threaded_numerics
 from aograsp_drake.datagen.sampling import SamplingConfig
 from aograsp_drake.datagen.splits import check_categories, instance_seeds
 from aograsp_drake.datagen.storage import (
@@ -58,14 +57,17 @@ def _shard_done(unit: WorkUnit) -> bool:
 
 
 def build_manifest(out_dir, units: list[WorkUnit], run_config: dict) -> dict:
-    """The manifest for the shards of `units` that exist, merged with other splits' entries of
-    an existing manifest. A pure function of the files on disk and the arguments."""
+    """The manifest for the shards of `units` that exist, merged with the existing manifest's
+    other entries whose shards are still on disk (other splits, and other categories or
+    instances of this split made by earlier runs: generating a split category by category
+    must not forget the earlier ones). A pure function of the files on disk and the arguments."""
     out_dir = Path(out_dir)
     from aograsp_drake.objects import GENERATOR_VERSION
 
     split = units[0].split if units else run_config["split"]
     existing = load_manifest(out_dir) or {}
-    shards = [s for s in existing.get("shards", []) if s["split"] != split]
+    names = {unit.shard_name for unit in units}
+    shards = [s for s in existing.get("shards", []) if s["shard"] not in names and (out_dir / s["file"]).exists()]
     done = 0
     for unit in units:
         path = shard_path(out_dir, unit.shard_name)
@@ -79,8 +81,9 @@ def build_manifest(out_dir, units: list[WorkUnit], run_config: dict) -> dict:
         done += 1
     shards.sort(key=lambda s: (s["split"], s["shard"]))
     splits = dict(existing.get("splits", {}))
+    earlier_instances = set(splits.get(split, {}).get("instances", []))
     splits[split] = dict(run_config, complete=done == len(units), planned_shards=len(units),
-                         instances=sorted({u.object_name for u in units}))
+                         instances=sorted(earlier_instances | {u.object_name for u in units}))
     return dict(format_version=FORMAT_VERSION, datagen_version=DATAGEN_VERSION,
                 object_generator_version=GENERATOR_VERSION, splits=splits, shards=shards)
 
@@ -112,31 +115,6 @@ def _table(manifest: dict, split: str):
     return table
 
 
-def _iterate_local(units, workers: int):
-    if workers <= 0:  # in-process (debugging, small tests)
-        for unit in units:
-            yield run_work_unit(unit)
-        return
-    context = multiprocessing.get_context("spawn")
-    with concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-        futures = [pool.submit(run_work_unit, dc.asdict(unit)) for unit in units]
-        for future in concurrent.futures.as_completed(futures):
-            yield future.result()
-
-
-def _iterate_ray(units, workers: int, address: str | None):
-    import ray
-
-    if not ray.is_initialized():
-        ray.init(address=address, num_cpus=None if address else max(workers, 1), include_dashboard=False,
-                 log_to_driver=False)
-    remote = ray.remote(num_cpus=1)(run_work_unit)
-    pending = [remote.remote(dc.asdict(unit)) for unit in units]
-    while pending:
-        ready, pending = ray.wait(pending, num_returns=1)
-        yield ray.get(ready[0])
-
-
 def generate(units: list[WorkUnit], run_config: dict, workers: int = 2, backend: str = "local",
              ray_address: str | None = None, show_progress: bool = True, console=None) -> dict:
     """Runs the units whose shards are missing, then writes and returns the manifest."""
@@ -153,12 +131,10 @@ def generate(units: list[WorkUnit], run_config: dict, workers: int = 2, backend:
     for name in sorted({u.object_name for u in units}):
         resolve_object(name)
     todo = [u for u in units if not _shard_done(u)]
-    # One thread per worker process: the work is many small numpy / Drake calls.
-    for variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-        os.environ.setdefault(variable, "1")
+    single_threaded_numerics()
     console.print(f"{len(units)} shards planned, {len(units) - len(todo)} already on disk, {len(todo)} to make "
                   f"({backend}, {workers} workers) -> {out_dir}")
-    iterate = _iterate_ray(todo, workers, ray_address) if backend == "ray" else _iterate_local(todo, workers)
+    iterate = map_unordered(run_work_unit, [dc.asdict(u) for u in todo], workers, backend, ray_address)
     trials = positives = clouds = 0
     start = time.perf_counter()
     columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),

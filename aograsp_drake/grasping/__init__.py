@@ -11,7 +11,9 @@ from aograsp_drake.grasping.baselines import (
     RandomPointScorer,
     RigidGraspScorer,
     available_point_scorers,
+    POLICIES,
     make_point_scorer,
+    make_policy_scorer,
     register_point_scorer,
 )
 from aograsp_drake.grasping.orientations import (
@@ -35,7 +37,9 @@ __all__ = [
     "available_point_scorers",
     "compute_grasp_orientations",
     "grasp_poses_in_world",
+    "POLICIES",
     "make_point_scorer",
+    "make_policy_scorer",
     "propose_grasps",
     "register_point_scorer",
 ]

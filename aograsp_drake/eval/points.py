@@ -1,0 +1,59 @@
+"""Point-score quality of checkpoints on a generated dataset's held-out splits (the paper's
+Table V: F-score and accuracy of scores thresholded at 0.5 against heatmap > 0, pooled over
+all points; plus the top-1 point "on a positive region" rate). One process, no pydrake."""
+
+from __future__ import annotations
+
+from aograsp_drake.eval.sim import SPLITS, SimEvalError
+
+# The paper's Table V (F-score / accuracy, %, all states; `../shared/aograsp_paper.md`).
+PAPER_POINT_METRICS = {"full": (36.4, 73.1), "no pre-training": (33.5, 67.4),
+                       "no pre-training, binary labels": (2.8, 50.5)}
+
+
+def point_metrics(specs, data_dir, max_clouds: int = 256, batch_size: int = 8) -> list[dict]:
+    """One record per (checkpoint, split): the metrics on at most `max_clouds` clouds spread
+    evenly over the split (the same clouds for every checkpoint)."""
+    import torch
+
+    from aograsp_drake.learning.checkpoint import load_pointscore_checkpoint
+    from aograsp_drake.learning.train import TrainConfig, TrainingSamples, evaluate, open_generated_dataset
+
+    config = TrainConfig(mode="finetune", data=str(data_dir), out="", val_max_clouds=max_clouds,
+                         batch_size=batch_size, contrastive=False)
+    splits = {}
+    for split in SPLITS:
+        items = open_generated_dataset(data_dir, split, "finetune")
+        if len(items):
+            splits[split] = TrainingSamples(items, config, train=False)
+    if not splits:
+        raise SimEvalError(f"--data {data_dir}: no val/test clouds to score")
+    records = []
+    for spec in specs:
+        if spec.name != "aograsp":
+            continue  # the baselines' scores are not calibrated probabilities
+        model, metadata = load_pointscore_checkpoint(spec.checkpoint, map_location="cpu")
+        for split, samples in splits.items():
+            metrics = evaluate(model, samples, config, torch.device("cpu"))
+            records.append(dict(policy=spec.label, split=split, step=metadata.get("step"), **metrics))
+    return records
+
+
+def build_points_report(records: list[dict], title: str, command: str = "") -> tuple[str, str]:
+    from aograsp_drake.eval.report import markdown_table
+
+    lines = [f"# {title}", ""]
+    if command:
+        lines += ["Made with:", "", f"    {command}", ""]
+    header = ["checkpoint", "split", "clouds", "F-score %", "accuracy %", "precision %", "recall %",
+              "top-1 on positive %"]
+    rows = [[r["policy"], "held-out train cat." if r["split"] == "val" else "test cat.", str(r["clouds"]),
+             *(f"{100 * r[k]:.1f}" for k in ("fscore", "accuracy", "precision", "recall", "top1_positive_rate"))]
+            for r in records]
+    lines += [markdown_table(header, rows), "", "The paper's Table V (PartNet-Mobility, not this benchmark):", "",
+              markdown_table(["model", "F-score %", "accuracy %"],
+                              [[k, f"{f:.1f}", f"{a:.1f}"] for k, (f, a) in PAPER_POINT_METRICS.items()]), ""]
+    csv_lines = ["policy,split,clouds,fscore,accuracy,precision,recall,top1_positive_rate,positive_fraction"]
+    csv_lines += [",".join(str(r[k]) for k in ("policy", "split", "clouds", "fscore", "accuracy", "precision", "recall",
+                                               "top1_positive_rate", "positive_fraction")) for r in records]
+    return "\n".join(lines), "\n".join(csv_lines) + "\n"

@@ -1,0 +1,85 @@
+"""The real-world-style suite with the full arm: each scene of `scenarios/realworld/suite.csv`
+run as `python -m aograsp_drake.run` would (perceive, plan, grasp, 3 s compliant actuation,
+scored as in the paper), once per policy. One job per (scene, policy)."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+from aograsp_drake.eval.policies import PolicySpec
+from aograsp_drake.paths import REPO_ROOT
+
+SUITE_DIR = REPO_ROOT / "scenarios" / "realworld"
+SUITE_CSV = "suite.csv"
+
+
+class RealWorldEvalError(ValueError):
+    pass
+
+
+def load_suite(suite_dir: Path = SUITE_DIR) -> list[dict]:
+    """The suite's rows: name, state (closed/open), cell (e.g. handle=cylindrical), object."""
+    path = Path(suite_dir) / SUITE_CSV
+    if not path.is_file():
+        raise RealWorldEvalError(f"{path} not found; write the suite with "
+                                 "`python -m aograsp_drake.scenes make-suite realworld`")
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def plan_realworld_jobs(specs: list[PolicySpec], suite_dir: Path = SUITE_DIR, scenes_per_cell: int | None = None,
+                        seed: int = 0) -> list[dict]:
+    """One job per scene and policy; `scenes_per_cell` keeps the first scenes of each cell
+    (`--quick`)."""
+    rows, taken = [], {}
+    for row in load_suite(suite_dir):
+        cell = (row["state"], row["cell"])
+        taken[cell] = taken.get(cell, 0) + 1
+        if scenes_per_cell is None or taken[cell] <= scenes_per_cell:
+            rows.append(row)
+    return [dict(protocol="realworld", scene=str(Path(suite_dir) / f"{row['name']}.yaml"), name=row["name"],
+                 state=row["state"], cell=row["cell"], object=row["object"], policy=spec.to_dict(), seed=seed)
+            for row in rows for spec in specs]
+
+
+def episode_scenario(job: dict):
+    from aograsp_drake.scenario import load_scenario
+
+    spec = job["policy"]
+    overrides = [f"policy.name={spec['name']}"]
+    if spec["checkpoint"]:
+        overrides.append(f"policy.checkpoint={spec['checkpoint']}")
+    scenario = load_scenario(job["scene"], overrides)
+    scenario.random_seed += job["seed"]
+    return scenario
+
+
+def run_realworld_job(job: dict, meshcat=None) -> list[dict]:
+    """The one record of a (scene, policy) episode."""
+    from aograsp_drake.episode import run_episode
+    from aograsp_drake.scenario import ScenarioError
+
+    record = dict(protocol="realworld", scene=job["name"], state=job["state"], cell=job["cell"], object=job["object"],
+                  policy=job["policy"]["label"])
+    try:
+        summary = run_episode(episode_scenario(job), meshcat=meshcat, record=meshcat is not None)
+    except ScenarioError as e:
+        return [dict(record, success=False, outcome="error", message=str(e))]
+    except RuntimeError as e:  # a Drake failure inside one episode is that episode's outcome
+        return [dict(record, success=False, outcome="error", message=f"{type(e).__name__}: {' '.join(str(e).split())[:300]}")]
+    keep = ("outcome", "success", "target_part", "joint_displacement", "contact_kept", "sim_time", "wall_time",
+            "realtime_factor", "proposals_skipped")
+    return [dict(record, **{k: summary[k] for k in keep if k in summary})]
+
+
+def write_replay(job: dict, path: Path) -> dict:
+    """Re-runs one episode with Meshcat recording and writes its self-contained HTML replay."""
+    from pydrake.geometry import Meshcat
+
+    from aograsp_drake.atomic_io import atomic_write_bytes
+
+    meshcat = Meshcat()
+    record = run_realworld_job(job, meshcat=meshcat)[0]
+    atomic_write_bytes(Path(path), meshcat.StaticHtml().encode())
+    return record

@@ -1,0 +1,152 @@
+"""The evaluation: intervals, policy specs, report tables, and quick end-to-end runs of both
+protocols (tables' counts = episodes run; resumed and repeated runs give identical tables)."""
+
+import csv
+import json
+
+import pytest
+
+from aograsp_drake.eval.policies import PolicyError, parse_policies
+from aograsp_drake.eval.report import build_report, tally
+from aograsp_drake.eval.stats import rate_cell, wilson_interval
+
+
+def test_wilson_interval_matches_hand_computed_values():
+    # 5/10: centre (0.5 + 1.92/10)/(1 + 3.84/10) = 0.5, half = 1.96 sqrt(0.025 + 0.00960)/1.384 = 0.2634.
+    lo, hi = wilson_interval(5, 10)
+    assert lo == pytest.approx(0.2366, abs=1e-4) and hi == pytest.approx(0.7634, abs=1e-4)
+    # 0/10: [0, z²/(n + z²)] = [0, 3.8415/13.8415].
+    assert wilson_interval(0, 10) == pytest.approx((0.0, 0.27753), abs=1e-5)
+    assert wilson_interval(10, 10)[0] == pytest.approx(1 - 0.27753, abs=1e-5)
+    assert wilson_interval(0, 0) == (0.0, 1.0)
+    with pytest.raises(ValueError):
+        wilson_interval(3, 2)
+    assert rate_cell(5, 10) == "50.0 [23.7, 76.3] (5/10)"
+    assert rate_cell(0, 0) == "–"
+
+
+def test_policy_specs_name_each_checkpoint(tmp_path):
+    (tmp_path / "run_a").mkdir()
+    (tmp_path / "run_a" / "best.pt").write_bytes(b"a")
+    (tmp_path / "b.pt").write_bytes(b"b")
+    specs = parse_policies("rigid,random", [str(tmp_path / "run_a"), str(tmp_path / "b.pt")])
+    assert [s.label for s in specs] == ["aograsp:run_a", "aograsp:b", "rigid", "random"]
+    assert specs[0].checkpoint.endswith("best.pt") and specs[0].checkpoint_sha256 != specs[1].checkpoint_sha256
+    with pytest.raises(PolicyError, match="unknown cgn"):
+        parse_policies("rigid,cgn")
+    with pytest.raises(PolicyError, match="no such checkpoint"):
+        parse_policies("aograsp", [str(tmp_path / "missing.pt")])
+    (tmp_path / "c").mkdir()
+    (tmp_path / "c" / "b.pt").write_bytes(b"other")
+    with pytest.raises(PolicyError, match="aograsp:b"):
+        parse_policies("aograsp", [str(tmp_path / "b.pt"), str(tmp_path / "c" / "b.pt")])
+
+
+def _sim_record(policy, split, state, success, outcome="collision", category="Box"):
+    return dict(protocol="sim", policy=policy, split=split, state=state, category=category, success=success,
+                outcome="success" if success else outcome)
+
+
+def test_sim_report_counts_every_episode_in_its_cells():
+    records = ([_sim_record("aograsp", "val", "closed", True)] * 3 + [_sim_record("aograsp", "val", "closed", False)]
+               + [_sim_record("aograsp", "test", "open", True, category="Oven")]
+               + [_sim_record("rigid", "val", "closed", True)] + [_sim_record("rigid", "val", "closed", False)] * 3
+               + [_sim_record("rigid", "test", "open", False, "missed", category="Oven")])
+    markdown, table = build_report("sim", records, "t")
+    rows = {(r["table"], r["policy"], r["group"]): r for r in csv.DictReader(table.splitlines())}
+    assert rows[("table_ii", "aograsp", "all")]["n"] == "5" and rows[("table_ii", "aograsp", "all")]["successes"] == "4"
+    assert rows[("table_ii", "aograsp", "train cat. closed")]["n"] == "4"
+    assert rows[("table_ii", "rigid", "test cat. open")]["successes"] == "0"
+    assert "| aograsp | 80.0 [37.6, 96.4] (4/5) |" in markdown
+    assert "aograsp / rigid: all 4.00×, train cat. closed 3.00×" in markdown
+    assert "| rigid | 1 (20 %) | 3 (60 %) | 1 (20 %) | 5 |" in markdown  # success, collision, missed
+    assert tally(records, lambda r: ["all"])[("rigid", "all")] == [1, 5]
+
+
+def _tiny_dataset(root):
+    from aograsp_drake.datagen.run import generate, plan_units
+
+    units = (plan_units(root, "val", ["Box"], 1, num_states=2, num_views=2, num_trials=30, seed=0)
+             + plan_units(root, "test", ["Oven"], 1, num_states=1, num_views=2, num_trials=30, seed=0))
+    for split in ("val", "test"):
+        chosen = [u for u in units if u.split == split]
+        generate(chosen, {"test": True}, workers=0, show_progress=False)
+    return root
+
+
+def _rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_quick_sim_evaluation_tables_count_the_episodes_and_resume_identically(tmp_path):
+    from aograsp_drake.eval.__main__ import main
+
+    data = _tiny_dataset(tmp_path / "data")
+    out = tmp_path / "sim"
+    def sim_args(out):
+        return ["sim", "--data", str(data), "--policies", "rigid,random", "--quick", "--out", str(out),
+                "--workers", "0", "--no-progress"]
+
+    args = sim_args(out)
+    assert main(args) == 0
+    episodes = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
+    # 3 states (val closed + open, test closed) x 2 clouds x 2 policies.
+    assert len(episodes) == 12
+    totals = {r["policy"]: int(r["n"]) for r in _rows(out / "tables.csv") if r["table"] == "table_ii" and r["group"] == "all"}
+    assert totals == {"rigid": 6, "random": 6}
+    assert (out / "success.png").stat().st_size > 1000 and "Table II" in (out / "report.md").read_text()
+    first = (out / "tables.csv").read_bytes()
+    assert main(args) == 0  # resumes: every job is done, the tables are rebuilt from the store
+    assert (out / "tables.csv").read_bytes() == first
+    again = tmp_path / "sim_again"
+    assert main(sim_args(again)) == 0
+    assert (again / "tables.csv").read_bytes() == first  # same seed -> identical tables
+
+
+def test_realworld_evaluation_runs_suite_scenes_with_the_arm(tmp_path):
+    from aograsp_drake.eval.__main__ import main
+
+    out = tmp_path / "rw"
+    assert main(["realworld", "--policies", "rigid,random", "--quick", "--max-jobs", "2", "--replays", "0",
+                 "--out", str(out), "--workers", "0", "--no-progress"]) == 0
+    episodes = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
+    assert [e["policy"] for e in episodes] == ["rigid", "random"]
+    assert all(e["scene"] == "closed_cylindrical_0" and e["outcome"] for e in episodes)
+    totals = {r["policy"]: int(r["n"]) for r in _rows(out / "tables.csv") if r["table"] == "table_iii" and r["group"] == "all"}
+    assert totals == {"rigid": 1, "random": 1}
+
+
+def test_replays_pick_the_first_successes_and_failures_of_each_policy(tmp_path):
+    from aograsp_drake.eval.__main__ import _write_replays
+
+    records = [dict(policy="rigid", success=s, scene=f"s{i}", outcome="success" if s else "missed")
+               for i, s in enumerate([True, False, True, True, False])]
+    written = []
+    replays = _write_replays(list(range(5)), records, tmp_path, 1, lambda job, path: written.append((job, path.name)))
+    assert [job for job, _ in written] == [0, 1]
+    assert list(replays.values()) == ["replays/rigid_success_s0.html", "replays/rigid_failure_s1.html"]
+
+
+def test_bad_arguments_give_one_line_errors(tmp_path, capsys):
+    from aograsp_drake.eval.__main__ import main
+
+    assert main(["sim", "--policies", "rigid", "--out", str(tmp_path)]) == 2
+    assert "sim needs --data" in capsys.readouterr().err
+    assert main(["sim", "--data", str(tmp_path), "--policies", "rigid", "--out", str(tmp_path)]) == 2
+    assert "no manifest.json" in capsys.readouterr().err
+
+
+def test_an_incompatible_checkpoint_is_one_clear_error(tmp_path, capsys):
+    from aograsp_drake.eval.__main__ import main
+
+    bad = tmp_path / "bad.pt"
+    bad.write_bytes(b"not a checkpoint")
+    assert main(["realworld", "--checkpoint", str(bad), "--out", str(tmp_path / "o")]) == 2
+    assert "aograsp:bad" in capsys.readouterr().err
+
+
+def test_the_oracle_is_a_sim_only_policy():
+    assert [s.label for s in parse_policies("oracle,random", allow_oracle=True)] == ["oracle", "random"]
+    with pytest.raises(PolicyError, match="unknown oracle"):
+        parse_policies("oracle")
