@@ -1,6 +1,6 @@
 """Labelling speed of the floating-gripper protocol: grasp trials per second per worker.
 
-    .venv/bin/python benchmarks/datagen_speed.py [--object NAME] [--trials 200] [--workers 2]
+    .venv/bin/python benchmarks/datagen_speed.py [--object NAME] [--trials 200] [--workers 2] [--json out.json]
 
 Grasps are drawn as a dataset generator might, at random points of the object's visual
 surface: 50 % approaching along the inward normal (random roll, the TCP 1 cm inside to 3 cm
@@ -15,6 +15,7 @@ one. Issue 6's target: >= 25 trials/s/worker counting rejects.
 
 import argparse
 import collections
+import json
 import multiprocessing
 import os
 import time
@@ -149,6 +150,7 @@ def main() -> None:
     parser.add_argument("--trials", type=int, default=200, help="per worker (half closed, half open)")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--json", help="also write the numbers here (the trial benchmark's)")
     args = parser.parse_args()
     resolve_object(args.object)  # Generate once before the workers race for the cache.
 
@@ -196,6 +198,12 @@ def main() -> None:
             print(f"| {phase} | {phase_counts[phase]} | {mean * 1e3:.2f} ms | {phase_totals[phase] / total_wall:.0%} |")
     slowest = max(phase_totals, key=phase_totals.get)
     print(f"\nslowest phase (total wall time): {slowest}")
+    numbers = dict(
+        object=args.object, trials=len(records), outcomes=dict(counts), setup_time=single["setup_time"],
+        trials_per_s=len(records) / total_wall, trials_per_cpu_s=len(records) / total_cpu,
+        simulated_trials_per_s=len(simulated) / sim_wall if simulated else None,
+        loop_trials_per_s=len(records) / single["loop_wall"], phase_wall_totals=dict(phase_totals),
+    )
 
     if args.workers > 1:
         jobs = [(args.object, args.trials, args.seed + 1 + k) for k in range(args.workers)]
@@ -212,6 +220,11 @@ def main() -> None:
         print(f"| 1 | {len(records)} | {single_rate:.1f} | 1.00 | {len(records) / single['loop_cpu']:.1f} |")
         print(f"| {args.workers} | {trials} | {rate:.1f} | {rate / single_rate:.2f} | {cpu_rates} |")
         print("load average after: " + ", ".join(f"{x:.1f}" for x in os.getloadavg()))
+        numbers.update(workers=args.workers, parallel_trials=trials, parallel_trials_per_s=rate,
+                       parallel_speedup=rate / single_rate)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(numbers, f, indent=2)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """One full episode headless: wall time, real-time factor, and where the time goes.
 
-    python benchmarks/episode_speed.py [--scenario scenarios/default.yaml] [--policy rigid]
+    python benchmarks/episode_speed.py [--scenario scenarios/default.yaml] [--policy rigid] [--json out.json]
 
 The baseline in the same run is the station alone (same object, zero torques, no controller,
 planner or perception) over the same simulated time, so `episode / bare station` says what
@@ -8,6 +8,7 @@ the Python systems and perception cost on top of the physics on this (noisy) mac
 """
 
 import argparse
+import json
 import time
 
 import numpy as np
@@ -36,6 +37,7 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="scenarios/default.yaml")
     parser.add_argument("--policy", default="rigid")
+    parser.add_argument("--json", help="also write the numbers here")
     args = parser.parse_args()
     scenario_path = args.scenario
     scenario = load_scenario(scenario_path, [f"policy.name={args.policy}"])
@@ -52,3 +54,7 @@ if __name__ == "__main__":
     print(f"| whole episode wall time | {total:.2f} s |")
     print(f"| baseline: bare station wall time, same sim time | {bare:.2f} s (RTF {summary['sim_time'] / bare:.2f}) |")
     print(f"| episode / bare station | {summary['wall_time'] / bare:.2f} |")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({**summary, "episode_wall_time": total, "bare_station_wall_time": bare,
+                       "bare_station_realtime_factor": summary["sim_time"] / bare}, f, indent=2)

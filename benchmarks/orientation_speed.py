@@ -1,6 +1,6 @@
 """Speed of the geometric grasp-orientation search and of `rigid` scoring, on CPU.
 
-    python benchmarks/orientation_speed.py [--repeats 5] [--naive-rigid-points 512]
+    python benchmarks/orientation_speed.py [--repeats 5] [--naive-rigid-points 512] [--json out.json]
 
 Cloud: a synthetic 4096-point partial view of a door with a bar handle. Timed (median ms):
 - orientations for the 200 highest-scoring candidates (the proposal pool), vectorised;
@@ -14,6 +14,7 @@ Prints one line per measurement and the speed-up ratios.
 from __future__ import annotations
 
 import argparse
+import json
 import time
 
 import numpy as np
@@ -38,6 +39,7 @@ def main():
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--naive-rigid-points", type=int, default=512,
                         help="points timed for the naive rigid loop (scaled to the cloud)")
+    parser.add_argument("--json", help="also write the numbers here")
     args = parser.parse_args()
 
     cloud = synthetic.door_with_bar_handle(np.random.default_rng(0), n_points=4096)
@@ -74,6 +76,12 @@ def main():
     print(f"rigid scoring, {n_points} points: vectorised {rigid_ms:8.1f} ms | per-candidate loop "
           f"{naive_rigid_ms:8.1f} ms (timed on {len(subset)} points, scaled) | speed-up "
           f"{naive_rigid_ms / rigid_ms:5.1f}x")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"points": n_points, "candidates": len(pool), "pool_ms": pool_ms,
+                       "naive_pool_ms": naive_pool_ms, "rigid_ms": rigid_ms, "naive_rigid_ms": naive_rigid_ms,
+                       "naive_rigid_points": len(subset), "max_quality_diff": max_quality_diff,
+                       "max_rotation_diff": max_rotation_diff}, f, indent=2)
 
 
 if __name__ == "__main__":

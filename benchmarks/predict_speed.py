@@ -1,6 +1,6 @@
 """Speed of the AO-Grasp point-score network on CPU.
 
-    python benchmarks/predict_speed.py [--runs 15] [--batch16-runs 3] [--threads N]
+    python benchmarks/predict_speed.py [--runs 15] [--batch16-runs 3] [--threads N] [--json out.json]
 
 Cloud: a synthetic 4096-point partial view of a box (front and side faces), ~1 m from the
 camera, mean-centred. Randomly initialised weights in eval mode (speed does not depend on them).
@@ -15,6 +15,7 @@ process waits for a core):
 """
 
 import argparse
+import json
 import os
 import time
 
@@ -69,6 +70,7 @@ def main():
     parser.add_argument("--batch16-runs", type=int, default=3, help="timed runs at batch 16")
     parser.add_argument("--threads", type=int, default=len(os.sched_getaffinity(0)),
                         help="torch intra-op threads (default: the cores available)")
+    parser.add_argument("--json", help="also write the numbers here")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
 
@@ -120,6 +122,14 @@ def main():
           f"{naive_ms[1] / ours[1]:.1f}x CPU")
     target = "met" if rows[0][1] <= 60.0 else "not met"
     print(f"target <= 60 ms wall at batch 1: {target} ({rows[0][1]:.1f} ms)")
+    if args.json:
+        results = {"threads": args.threads, "runs": args.runs, "batch16_runs": args.batch16_runs}
+        for key, (_, wall_ms, cpu_ms) in zip(("forward_batch1", "forward_batch16", "per_cloud_batch16", "fps",
+                                               "ball_query_three_nn", "learned_layers", "ball_query",
+                                               "naive_ball_query"), rows, strict=True):
+            results[f"{key}_wall_ms"], results[f"{key}_cpu_ms"] = wall_ms, cpu_ms
+        with open(args.json, "w") as f:
+            json.dump(results, f, indent=2)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,1 @@
+"""Speed benchmarks; `python -m benchmarks` runs them all into one table (see README.md)."""
