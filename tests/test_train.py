@@ -162,6 +162,16 @@ def test_epoch_batches_are_a_seeded_partition():
 # Training
 
 
+def test_a_run_ending_at_its_step_limit_validates_its_final_weights(tmp_path):
+    config = small_config(tmp_path, epochs=50, max_steps=3)  # 8 items, batch 2: no epoch ends
+    summary = train(config, HandleBlobDataset(8, "finetune"), {"val": HandleBlobDataset(1, "finetune", seed=5)},
+                    log=quiet)
+    assert summary["step"] == 3 and summary["epoch"] == 0
+    with (tmp_path / "run" / "metrics.csv").open(newline="") as stream:
+        assert [int(r["step"]) for r in csv.DictReader(stream) if r["val_fscore"]] == [3]
+    assert load_pointscore_checkpoint(tmp_path / "run" / "best.pt")[1]["user"]["best"]["step"] == 3
+
+
 def test_finetune_smoke_training_reduces_the_loss_and_writes_loadable_checkpoints(tmp_path):
     losses = []
     config = small_config(tmp_path, epochs=2)  # 4 items, batch 2: 4 steps (contrastive: see pretrain test)

@@ -54,8 +54,13 @@ def _checkpoint_file(path: str) -> Path:
     return candidate
 
 
-def _checkpoint_name(path: Path) -> str:
-    return path.parent.name if path.stem in ("best", "last") else path.stem
+def _checkpoint_label(path: Path) -> str:
+    """`aograsp` for the shipped weights, else `aograsp:<file stem or run directory>`."""
+    from aograsp_drake.learning.scorer import SHIPPED_CHECKPOINT
+
+    if SHIPPED_CHECKPOINT.is_file() and path.resolve() == SHIPPED_CHECKPOINT.resolve():
+        return "aograsp"
+    return "aograsp:" + (path.parent.name if path.stem in ("best", "last") else path.stem)
 
 
 def parse_policies(policies: str | list[str], checkpoints: list[str] | None = None,
@@ -87,7 +92,7 @@ def parse_policies(policies: str | list[str], checkpoints: list[str] | None = No
             continue
         for path in checkpoints:
             file = _checkpoint_file(path)
-            specs.append(PolicySpec(name, f"aograsp:{_checkpoint_name(file)}", str(file), _file_sha256(file)))
+            specs.append(PolicySpec(name, _checkpoint_label(file), str(file), _file_sha256(file)))
     labels = [s.label for s in specs]
     duplicated = sorted({label for label in labels if labels.count(label) > 1})
     if duplicated:

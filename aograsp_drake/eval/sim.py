@@ -5,7 +5,8 @@ split (the test categories), closed and open states, as the generator rendered i
 random viewpoint: each policy scores the cloud, its top-1 proposal is executed with the
 floating-gripper protocol in that object state (spawn open, collision check, close, pull
 along the ground-truth actuation direction), success as in labelling. One job per object
-state (the lab is built once and reused for all its clouds and policies).
+state and policy, so that adding a policy to a finished evaluation runs only the new jobs; a
+worker keeps its last object-state lab for the next job of the same state.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ class SimEvalError(ValueError):
 
 def plan_sim_jobs(data_dir, specs: list[PolicySpec], clouds_per_state: int | None = None,
                   states_per_category: int | None = None, seed: int = 0) -> list[dict]:
-    """One job per stored object state of the held-out splits.
+    """One job per stored object state of the held-out splits and policy (state-major).
 
     clouds_per_state: evenly spaced clouds of each state (None: all). states_per_category:
     per (split, category, closed/open) at most this many states (None: all) — `--quick`.
@@ -49,13 +50,15 @@ def plan_sim_jobs(data_dir, specs: list[PolicySpec], clouds_per_state: int | Non
             continue
         count = s["clouds"] if clouds_per_state is None else min(clouds_per_state, s["clouds"])
         clouds = np.unique(np.linspace(0, s["clouds"] - 1, count).round().astype(int)).tolist()
-        jobs.append(dict(protocol="sim", data=str(data_dir), shard=s["file"], unit_key=s.get("unit_key", ""),
-                         split=s["split"], category=s["category"], instance=s["instance"], state=s["state"],
-                         clouds=clouds, policies=[p.to_dict() for p in specs], seed=seed))
+        jobs += [dict(protocol="sim", data=str(data_dir), shard=s["file"], unit_key=s.get("unit_key", ""),
+                      split=s["split"], category=s["category"], instance=s["instance"], state=s["state"],
+                      clouds=clouds, policy=spec.to_dict(), seed=seed)
+                 for spec in specs]
     return jobs
 
 
 _SCORERS: dict = {}
+_LAB: dict = {}  # the last object-state lab of this worker process: {key: lab}
 
 
 def cached_policy_scorer(spec: dict):
@@ -69,7 +72,7 @@ def cached_policy_scorer(spec: dict):
 
 
 def run_sim_job(job: dict) -> list[dict]:
-    """Records (one per cloud and policy) of one object state."""
+    """Records (one per cloud) of one policy in one object state."""
     import time
     from pathlib import Path
 
@@ -81,30 +84,34 @@ def run_sim_job(job: dict) -> list[dict]:
     with np.load(Path(job["data"]) / job["shard"], allow_pickle=False) as data:
         info = shard_info(data)
         points_all, X_WC_all, heatmaps = data["points_C"], data["X_WC"], data["heatmap"]
-    lab = FloatingGripperLab(resolve_object(job["instance"]), info["joint_positions"])
+    lab_key = (job["instance"], job["unit_key"], job["shard"])
+    if lab_key not in _LAB:
+        _LAB.clear()
+        _LAB[lab_key] = FloatingGripperLab(resolve_object(job["instance"]), info["joint_positions"])
+    lab = _LAB[lab_key]
+    spec = job["policy"]
     records = []
     for cloud in job["clouds"]:
         points_C = points_all[cloud].astype(np.float64)
         normals_C = estimate_normals(points_C).astype(np.float64)
-        for spec in job["policies"]:
-            rng = np.random.default_rng([job["seed"], info["instance_seed"], info["state_index"], cloud])
-            tic = time.perf_counter()
-            if spec["name"] == ORACLE:  # ties (heatmap 0 almost everywhere) broken at random
-                scores = heatmaps[cloud].astype(np.float64) + 1e-6 * rng.random(len(points_C))
-            else:
-                scores = cached_policy_scorer(spec).score_points(points_C, normals_C, rng)
-            proposals = propose_grasps(points_C, normals_C, scores, top_k=1, candidate_pool=TOP1_CANDIDATE_POOL)
-            predict_time = time.perf_counter() - tic
-            record = dict(protocol="sim", split=job["split"], category=job["category"], instance=job["instance"],
-                          state=job["state"], shard=Path(job["shard"]).stem, cloud=int(cloud), policy=spec["label"],
-                          predict_time=round(predict_time, 4))
-            if not proposals:
-                records.append(dict(record, success=False, outcome=NO_PROPOSAL, part_link="", joint_displacement=0.0))
-                continue
-            # The generator's object sits at X_WO = I, so X_OG = X_WC X_CG.
-            X_OG = X_WC_all[cloud] @ proposals[0].X_CG
-            result = lab.run_trial(X_OG)
-            records.append(dict(record, success=bool(result.success), outcome=result.outcome,
-                                part_link=result.part_link, joint_displacement=round(float(result.joint_displacement), 6),
-                                score=round(float(proposals[0].score), 6), point_index=proposals[0].point_index))
+        rng = np.random.default_rng([job["seed"], info["instance_seed"], info["state_index"], cloud])
+        tic = time.perf_counter()
+        if spec["name"] == ORACLE:  # ties (heatmap 0 almost everywhere) broken at random
+            scores = heatmaps[cloud].astype(np.float64) + 1e-6 * rng.random(len(points_C))
+        else:
+            scores = cached_policy_scorer(spec).score_points(points_C, normals_C, rng)
+        proposals = propose_grasps(points_C, normals_C, scores, top_k=1, candidate_pool=TOP1_CANDIDATE_POOL)
+        predict_time = time.perf_counter() - tic
+        record = dict(protocol="sim", split=job["split"], category=job["category"], instance=job["instance"],
+                      state=job["state"], shard=Path(job["shard"]).stem, cloud=int(cloud), policy=spec["label"],
+                      predict_time=round(predict_time, 4))
+        if not proposals:
+            records.append(dict(record, success=False, outcome=NO_PROPOSAL, part_link="", joint_displacement=0.0))
+            continue
+        # The generator's object sits at X_WO = I, so X_OG = X_WC X_CG.
+        X_OG = X_WC_all[cloud] @ proposals[0].X_CG
+        result = lab.run_trial(X_OG)
+        records.append(dict(record, success=bool(result.success), outcome=result.outcome,
+                            part_link=result.part_link, joint_displacement=round(float(result.joint_displacement), 6),
+                            score=round(float(proposals[0].score), 6), point_index=proposals[0].point_index))
     return records

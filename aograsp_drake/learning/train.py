@@ -308,6 +308,13 @@ def measure_training_speed(
             "seconds_per_step": wall / steps}
 
 
+def _finetune_selection_value(metrics: dict) -> float:
+    """best.pt's criterion in fine-tuning: the val F-score, ties broken by the top-1 rate (an
+    under-trained model scores every point below the 0.5 threshold, F = 0, and then the point a
+    grasp would be planned at is what still tells two checkpoints apart). Both are in [0, 1]."""
+    return metrics["fscore"] + 1e-3 * metrics["top1_positive_rate"]
+
+
 @torch.no_grad()
 def evaluate(model: PointScoreNet, samples: TrainingSamples, config: TrainConfig, device: torch.device) -> dict[str, float]:
     """Validation of one held-out split, in eval mode, on at most val_max_clouds clouds spread
@@ -673,10 +680,11 @@ def train(
             if config.mode == "pretrain":
                 consider_best(results["val"]["hc"], True, results)
             else:
-                consider_best(results["val"]["fscore"], False, results)
+                consider_best(_finetune_selection_value(results["val"]), False, results)
+        validated_at[0] = step
         return results
 
-    selection = "val F-score" if config.mode == "finetune" and "val" in eval_samples else (
+    selection = "val F-score (then top-1)" if config.mode == "finetune" and "val" in eval_samples else (
         "val L_HC" if "val" in eval_samples else "training-loss average")
     log(f"{config.mode}: {len(train_items)} training items, held out: "
         f"{', '.join(f'{k} {len(v)}' for k, v in eval_samples.items()) or 'none'}; device {device}, "
@@ -684,6 +692,7 @@ def train(
 
     run_start = time.monotonic()
     last_checkpoint = last_validation = time.monotonic()
+    validated_at = [None]  # the step of the last validation
     interval = {"loss": 0.0, "hc": 0.0, "mse": 0.0, "steps": 0, "samples": 0, "seconds": 0.0}
     speed_samples = speed_seconds = 0.0
     speed_reported = False
@@ -777,6 +786,10 @@ def train(
                 progress.reset(task, total=len(batches), completed=0, description=f"{config.mode} epoch {epoch}")
         if not eval_samples and best["value"] is None and loss_ema is not None:
             consider_best(loss_ema, True, {"train_loss_ema": loss_ema})
+        # A run that ends by its limits validates its final weights, so best.pt can be them; one
+        # stopped by a signal saves and exits at once (the resumed run validates later).
+        if eval_samples and validated_at[0] != step and steps_this_run and not stop_reason.startswith("stopped by"):
+            validate()
         save_state(stop_reason)
     log(f"stopped at step {step} (epoch {epoch}): {stop_reason}; checkpoints in {run_dir}")
     return {"step": step, "epoch": epoch, "batch_in_epoch": batch_in_epoch, "stop_reason": stop_reason,
