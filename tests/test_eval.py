@@ -150,3 +150,10 @@ def test_the_oracle_is_a_sim_only_policy():
     assert [s.label for s in parse_policies("oracle,random", allow_oracle=True)] == ["oracle", "random"]
     with pytest.raises(PolicyError, match="unknown oracle"):
         parse_policies("oracle")
+
+
+def test_ratios_without_baseline_successes_show_the_counts():
+    records = [_sim_record("aograsp", "val", "closed", s) for s in (True, False)]
+    records += [_sim_record("rigid", "val", "closed", False)] * 2
+    markdown, _ = build_report("sim", records, "t")
+    assert "aograsp / rigid: all 1/2 vs 0/2" in markdown and "∞" not in markdown

@@ -83,8 +83,10 @@ def _ratio_lines(counts: dict, policies: list[str], columns) -> list[str]:
             parts = []
             for c in columns:
                 (a, n_a), (b, n_b) = counts.get((p, c), (0, 0)), counts.get((baseline, c), (0, 0))
-                if n_a and n_b:
-                    parts.append(f"{c} {a / n_a / (b / n_b):.2f}×" if b else f"{c} ∞ ({a}/{n_a} vs 0/{n_b})")
+                if n_a and n_b and b:
+                    parts.append(f"{c} {a / n_a / (b / n_b):.2f}×")
+                elif n_a and n_b:  # no baseline success: a ratio says nothing, the counts do
+                    parts.append(f"{c} {a}/{n_a} vs 0/{n_b}")
             if parts:
                 lines.append(f"- {p} / {baseline}: " + ", ".join(parts))
     return lines
