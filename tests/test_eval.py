@@ -157,3 +157,16 @@ def test_ratios_without_baseline_successes_show_the_counts():
     records += [_sim_record("rigid", "val", "closed", False)] * 2
     markdown, _ = build_report("sim", records, "t")
     assert "aograsp / rigid: all 1/2 vs 0/2" in markdown and "∞" not in markdown
+
+
+def test_heatmap_figure_of_a_checkpoint_on_a_suite_scene(tmp_path):
+    from aograsp_drake.eval.heatmaps import scene_cloud, write_heatmap_figure
+    from aograsp_drake.learning.checkpoint import save_pointscore_checkpoint
+    from aograsp_drake.learning.pointscore_net import PointScoreNet
+
+    points_C = scene_cloud("closed_drawer_0")
+    assert points_C.shape == (4096, 3) and (points_C[:, 2] > 0.3).all()  # in front of the camera
+    checkpoint = tmp_path / "random.pt"
+    save_pointscore_checkpoint(PointScoreNet(), checkpoint, {"note": "random init"})
+    out = write_heatmap_figure(str(checkpoint), tmp_path / "heat.png", scenes=("closed_drawer_0",))
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

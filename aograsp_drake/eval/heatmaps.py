@@ -67,7 +67,8 @@ def _draw(axes, points_C, values, title, vmin=0.0, vmax=1.0):
     axes.axis("off")
 
 
-def write_heatmap_figure(checkpoint: str | None, out: Path, data_dir: Path | None = None) -> Path:
+def write_heatmap_figure(checkpoint: str | None, out: Path, data_dir: Path | None = None,
+                         scenes: tuple[str, ...] = SCENES) -> Path:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -77,7 +78,7 @@ def write_heatmap_figure(checkpoint: str | None, out: Path, data_dir: Path | Non
     from aograsp_drake.learning.scorer import AOGraspNetworkScorer
 
     scorer = AOGraspNetworkScorer.from_checkpoint(checkpoint)
-    panels = [(f"suite {scene}: predicted", scene_cloud(scene), None) for scene in SCENES]
+    panels = [(f"suite {scene}: predicted", scene_cloud(scene), None) for scene in scenes]
     for title, points_C, heat in dataset_clouds(data_dir) if data_dir else []:
         panels.append((f"{title}: predicted", points_C, None))
         panels.append((f"{title}: pseudo-GT", points_C, heat))
