@@ -16,19 +16,22 @@ import numpy as np
 from aograsp_drake.datagen.storage import load_manifest
 
 
-def pick_clouds(root: Path, per_state: int = 1) -> list[tuple[str, np.ndarray, np.ndarray]]:
+def pick_clouds(root: Path, group=lambda entry: (entry["category"], entry["state"]),
+                splits=None) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """Per group of shards (default: category and state), the cloud with the most heat:
+    (title, points_C, heatmap), sorted by group. `splits`: only these splits (default: all)."""
     manifest = load_manifest(root)
-    best: dict[tuple[str, str], tuple[float, str, np.ndarray, np.ndarray]] = {}
+    best: dict[tuple, tuple[float, str, np.ndarray, np.ndarray]] = {}
     for entry in manifest["shards"]:
-        if entry["positives"] == 0:
+        if entry["positives"] == 0 or (splits is not None and entry["split"] not in splits):
             continue
-        with np.load(root / entry["file"]) as shard:
+        with np.load(Path(root) / entry["file"]) as shard:
             heat = shard["heatmap"]
             if len(heat) == 0:
                 continue
             v = int(np.argmax(heat.sum(axis=1)))
             score = float(heat[v].sum())
-            key = (entry["category"], entry["state"])
+            key = group(entry)
             if key not in best or score > best[key][0]:
                 best[key] = (score, f"{entry['instance']} {entry['state']}", shard["points_C"][v], heat[v])
     return [best[k][1:] for k in sorted(best)]

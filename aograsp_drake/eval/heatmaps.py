@@ -42,19 +42,9 @@ def scene_cloud(scene: str, suite_dir: Path = SUITE_DIR, seed: int = 0) -> np.nd
 
 def dataset_clouds(data_dir: Path) -> list[tuple[str, np.ndarray, np.ndarray]]:
     """Per held-out split and state, the cloud with the most heat: (title, points_C, heatmap)."""
-    from aograsp_drake.datagen.storage import load_manifest
+    from aograsp_drake.datagen.figure import pick_clouds
 
-    best = {}
-    for entry in load_manifest(data_dir)["shards"]:
-        if entry["split"] not in ("val", "test") or not entry["clouds"]:
-            continue
-        with np.load(Path(data_dir) / entry["file"]) as shard:
-            heat = shard["heatmap"]
-            v = int(np.argmax(heat.sum(axis=1)))
-            key = (entry["split"], entry["state"])
-            if key not in best or heat[v].sum() > best[key][0]:
-                best[key] = (float(heat[v].sum()), f"{entry['instance']} {entry['state']}", shard["points_C"][v], heat[v])
-    return [best[k][1:] for k in sorted(best)]
+    return pick_clouds(Path(data_dir), group=lambda entry: (entry["split"], entry["state"]), splits=("val", "test"))
 
 
 def _draw(axes, points_C, values, title, vmin=0.0, vmax=1.0):

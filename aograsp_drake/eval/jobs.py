@@ -16,7 +16,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from aograsp_drake.atomic_io import atomic_write_bytes
+from aograsp_drake.datagen.storage import write_json_atomic
 from aograsp_drake.parallel import map_unordered, single_threaded_numerics
 
 EPISODE_DIR = "episodes"
@@ -24,10 +24,6 @@ EPISODE_DIR = "episodes"
 
 def job_key(job: dict) -> str:
     return hashlib.sha256(json.dumps(job, sort_keys=True).encode()).hexdigest()[:16]
-
-
-def write_json_atomic(path: Path, data) -> None:
-    atomic_write_bytes(Path(path), (json.dumps(data, indent=1, sort_keys=True) + "\n").encode())
 
 
 class ResultStore:
