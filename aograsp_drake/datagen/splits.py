@@ -10,6 +10,8 @@ from __future__ import annotations
 TRAIN_CATEGORIES = ("Box", "Dishwasher", "Microwave", "Safe", "TrashCan")
 TEST_CATEGORIES = ("Oven", "StorageFurniture")
 SPLITS = ("train", "val", "test")
+# The splits nothing trains on: held-out train-category instances, then the test categories.
+HELD_OUT_SPLITS = ("val", "test")
 SPLIT_CATEGORIES = {"train": TRAIN_CATEGORIES, "val": TRAIN_CATEGORIES, "test": TEST_CATEGORIES}
 # Disjoint instance-seed ranges per split: [start, start + SEED_RANGE).
 SEED_RANGE = 100_000

@@ -43,8 +43,9 @@ def scene_cloud(scene: str, suite_dir: Path = SUITE_DIR, seed: int = 0) -> np.nd
 def dataset_clouds(data_dir: Path) -> list[tuple[str, np.ndarray, np.ndarray]]:
     """Per held-out split and state, the cloud with the most heat: (title, points_C, heatmap)."""
     from aograsp_drake.datagen.figure import pick_clouds
+    from aograsp_drake.datagen.splits import HELD_OUT_SPLITS
 
-    return pick_clouds(Path(data_dir), group=lambda entry: (entry["split"], entry["state"]), splits=("val", "test"))
+    return pick_clouds(Path(data_dir), group=lambda entry: (entry["split"], entry["state"]), splits=HELD_OUT_SPLITS)
 
 
 def _draw(axes, points_C, values, title, vmin=0.0, vmax=1.0):

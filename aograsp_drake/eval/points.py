@@ -4,7 +4,8 @@ all points; plus the top-1 point "on a positive region" rate). One process, no p
 
 from __future__ import annotations
 
-from aograsp_drake.eval.sim import SPLITS, SimEvalError
+from aograsp_drake.datagen.splits import HELD_OUT_SPLITS
+from aograsp_drake.eval.sim import SimEvalError
 
 # The paper's Table V (F-score / accuracy, %, all states; `../shared/aograsp_paper.md`).
 PAPER_POINT_METRICS = {"full": (36.4, 73.1), "no pre-training": (33.5, 67.4),
@@ -22,7 +23,7 @@ def point_metrics(specs, data_dir, max_clouds: int = 256, batch_size: int = 8) -
     config = TrainConfig(mode="finetune", data=str(data_dir), out="", val_max_clouds=max_clouds,
                          batch_size=batch_size, contrastive=False)
     splits = {}
-    for split in SPLITS:
+    for split in HELD_OUT_SPLITS:
         items = open_generated_dataset(data_dir, split, "finetune")
         if len(items):
             splits[split] = TrainingSamples(items, config, train=False)

@@ -6,17 +6,17 @@ random viewpoint: each policy scores the cloud, its top-1 proposal is executed w
 floating-gripper protocol in that object state (spawn open, collision check, close, pull
 along the ground-truth actuation direction), success as in labelling. One job per object
 state and policy, so that adding a policy to a finished evaluation runs only the new jobs; a
-worker keeps its last object-state lab for the next job of the same state.
+worker keeps its last object state (lab and cloud normals) for the next job of that state.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from aograsp_drake.datagen.splits import HELD_OUT_SPLITS
 from aograsp_drake.datagen.storage import load_manifest, shard_info
 from aograsp_drake.eval.policies import ORACLE, PolicySpec
 
-SPLITS = ("val", "test")
 # Top-1 is the highest-scoring point (ties broken by geometric quality), so the orientation
 # search needs only the few best points, not propose_grasps' default pool of 200.
 TOP1_CANDIDATE_POOL = 16
@@ -38,12 +38,12 @@ def plan_sim_jobs(data_dir, specs: list[PolicySpec], clouds_per_state: int | Non
     if manifest is None:
         raise SimEvalError(f"--data {data_dir}: no manifest.json; generate the held-out splits with "
                            "`python -m aograsp_drake.datagen --split val ...` and `--split test ...`")
-    shards = [s for s in manifest["shards"] if s["split"] in SPLITS and s["clouds"] > 0]
+    shards = [s for s in manifest["shards"] if s["split"] in HELD_OUT_SPLITS and s["clouds"] > 0]
     if not shards:
         raise SimEvalError(f"--data {data_dir}: no val/test shards; generate them with "
                            "`python -m aograsp_drake.datagen --split val|test ...`")
     jobs, taken = [], {}
-    for s in sorted(shards, key=lambda s: (SPLITS.index(s["split"]), s["category"], s["instance_seed"], s["state_index"])):
+    for s in sorted(shards, key=lambda s: (HELD_OUT_SPLITS.index(s["split"]), s["category"], s["instance_seed"], s["state_index"])):
         cell = (s["split"], s["category"], s["state"])
         taken[cell] = taken.get(cell, 0) + 1
         if states_per_category is not None and taken[cell] > states_per_category:
@@ -58,7 +58,7 @@ def plan_sim_jobs(data_dir, specs: list[PolicySpec], clouds_per_state: int | Non
 
 
 _SCORERS: dict = {}
-_LAB: dict = {}  # the last object-state lab of this worker process: {key: lab}
+_STATE: dict = {}  # this worker's last object state: {key: (lab, {cloud: normals_C})}
 
 
 def cached_policy_scorer(spec: dict):
@@ -84,16 +84,18 @@ def run_sim_job(job: dict) -> list[dict]:
     with np.load(Path(job["data"]) / job["shard"], allow_pickle=False) as data:
         info = shard_info(data)
         points_all, X_WC_all, heatmaps = data["points_C"], data["X_WC"], data["heatmap"]
-    lab_key = (job["instance"], job["unit_key"], job["shard"])
-    if lab_key not in _LAB:
-        _LAB.clear()
-        _LAB[lab_key] = FloatingGripperLab(resolve_object(job["instance"]), info["joint_positions"])
-    lab = _LAB[lab_key]
+    state_key = (job["instance"], job["unit_key"], job["shard"])
+    if state_key not in _STATE:
+        _STATE.clear()
+        _STATE[state_key] = (FloatingGripperLab(resolve_object(job["instance"]), info["joint_positions"]), {})
+    lab, normals = _STATE[state_key]
     spec = job["policy"]
     records = []
     for cloud in job["clouds"]:
         points_C = points_all[cloud].astype(np.float64)
-        normals_C = estimate_normals(points_C).astype(np.float64)
+        if cloud not in normals:
+            normals[cloud] = estimate_normals(points_C).astype(np.float64)
+        normals_C = normals[cloud]
         rng = np.random.default_rng([job["seed"], info["instance_seed"], info["state_index"], cloud])
         tic = time.perf_counter()
         if spec["name"] == ORACLE:  # ties (heatmap 0 almost everywhere) broken at random
