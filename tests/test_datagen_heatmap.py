@@ -1,6 +1,7 @@
 """Pure-numpy parts of the dataset generator: heatmap formula, labels, correspondences,
 deterministic storage, splits (no pydrake, no simulation)."""
 
+import functools
 import hashlib
 import zipfile
 
@@ -14,20 +15,36 @@ from aograsp_drake.datagen.splits import SPLIT_SEED_START, check_categories, ins
 from aograsp_drake.datagen.storage import npz_bytes, pack_ragged, read_shard, write_npz_atomic
 
 
-def test_heatmap_matches_hand_computed_example():
+def test_heatmap_matches_hand_computed_example_of_the_printed_formula():
     # One cloud point at the origin; labels on the x axis at known distances.
     point = np.zeros((1, 3))
     grasps = np.array([[0.0, 0, 0], [0.01, 0, 0], [0.02, 0, 0], [0.03, 0, 0], [0.005, 0, 0]])
     success = np.array([True, True, True, False, False])
+    heatmap = functools.partial(pseudo_gt_heatmap, normalization="k")
     # k = 15 > 5 labels: all five are neighbours, the sum is still divided by k.
     # positives: 2 * (1 - 0/0.04) + 2 * (1 - 0.01/0.04) + 2 * (1 - 0.02/0.04) = 2 + 1.5 + 1 = 4.5
     # negatives: lambda_- = 0 -> 0.  h = min(1, 4.5 / 15) = 0.3
-    assert pseudo_gt_heatmap(point, grasps, success)[0] == pytest.approx(0.3, abs=1e-6)
+    assert heatmap(point, grasps, success)[0] == pytest.approx(0.3, abs=1e-6)
     # With k = 3 only the 3 nearest (0, 0.005 negative, 0.01) count: (2 + 0 + 1.5) / 3 -> capped at 1.
-    assert pseudo_gt_heatmap(point, grasps, success, k=3)[0] == pytest.approx(1.0)
+    assert heatmap(point, grasps, success, k=3)[0] == pytest.approx(1.0)
     # k = 4: nearest 0, 0.005(neg), 0.01, 0.02 -> (2 + 0 + 1.5 + 1) / 4 = 1.125 -> 1
     # k = 5 with lambda_pos = 1: (1 + 0.75 + 0.5) / 5 = 0.45
-    assert pseudo_gt_heatmap(point, grasps, success, k=5, lambda_pos=1.0)[0] == pytest.approx(0.45, abs=1e-6)
+    assert heatmap(point, grasps, success, k=5, lambda_pos=1.0)[0] == pytest.approx(0.45, abs=1e-6)
+
+
+def test_heatmap_normalised_by_the_labels_within_r_is_a_local_success_rate():
+    point = np.zeros((1, 3))
+    # within r = 4 cm: a positive at 3 cm and three negatives; one positive far outside r.
+    grasps = np.array([[0.03, 0, 0], [0.0, 0.01, 0], [0.0, -0.01, 0], [0.0, 0, 0.02], [0.2, 0, 0]])
+    success = np.array([True, False, False, False, True])
+    # 2 * (1 - 0.03/0.04) = 0.5 over the 4 labels within r (the far one is among the k = 15
+    # nearest but weighs 0 and is not counted): 0.125. The printed formula: 0.5 / 15.
+    assert pseudo_gt_heatmap(point, grasps, success)[0] == pytest.approx(0.125, abs=1e-6)
+    assert pseudo_gt_heatmap(point, grasps, success, normalization="k")[0] == pytest.approx(0.5 / 15, abs=1e-6)
+    # Only the near positive within r: 0.5 / 1.
+    assert pseudo_gt_heatmap(point, grasps[[0, 4]], success[[0, 4]])[0] == pytest.approx(0.5, abs=1e-6)
+    with pytest.raises(ValueError, match="normalization"):
+        pseudo_gt_heatmap(point, grasps, success, normalization="mean")
 
 
 def test_heatmap_is_vectorised_over_points_and_float32():
@@ -115,3 +132,37 @@ def test_split_seeds_are_disjoint_and_categories_checked():
         check_categories("train", ["Oven"])
     with pytest.raises(ValueError):
         check_categories("test", ["Box"])
+
+
+def test_relabel_rewrites_old_heatmaps_from_the_shard_and_then_skips(tmp_path):
+    import json
+
+    from aograsp_drake.datagen import DATAGEN_VERSION
+    from aograsp_drake.datagen.heatmap import heatmap_parameters
+    from aograsp_drake.datagen.relabel import relabel
+    from aograsp_drake.datagen.storage import shard_info, write_json_atomic
+
+    rng = np.random.default_rng(0)
+    X_WC = np.tile(np.eye(4), (2, 1, 1))
+    X_WC[1, :3, :3] = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]  # 90 degrees about z
+    X_WC[:, :3, 3] = [0.1, 0.2, 0.3]
+    points_C = rng.uniform(-0.05, 0.05, (2, 64, 3)).astype(np.float32)
+    grasps = rng.uniform(-0.1, 0.4, (40, 3))
+    success = rng.random(40) < 0.5
+    old_info = dict(shard="s", datagen_version="1", heatmap=dict(k=15, normalization="k"))
+    arrays = dict(info=np.array(json.dumps(old_info)), X_WC=X_WC, points_C=points_C,
+                  heatmap=np.zeros((2, 64), np.float32), trial_point_O=grasps, trial_success=success)
+    (tmp_path / "shards").mkdir()
+    write_npz_atomic(tmp_path / "shards" / "s.npz", arrays)
+    write_json_atomic(tmp_path / "manifest.json", dict(datagen_version="1", shards=[dict(shard="s", file="shards/s.npz")]))
+
+    assert relabel(tmp_path, show_progress=False) == 1
+    shard = read_shard(tmp_path / "shards" / "s.npz")
+    points_W = np.einsum("vij,vnj->vni", X_WC[:, :3, :3], points_C.astype(np.float64)) + X_WC[:, None, :3, 3]
+    for view in range(2):
+        np.testing.assert_allclose(shard["heatmap"][view], pseudo_gt_heatmap(points_W[view], grasps, success), atol=1e-6)
+    np.testing.assert_array_equal(shard["points_C"], points_C)
+    assert shard_info(shard)["heatmap"] == heatmap_parameters() and shard_info(shard)["datagen_version"] == DATAGEN_VERSION
+    manifest = json.loads((tmp_path / "manifest.json").read_text())
+    assert manifest["datagen_version"] == DATAGEN_VERSION and manifest["heatmap"] == heatmap_parameters()
+    assert relabel(tmp_path, show_progress=False) == 0  # resumable: nothing left to do

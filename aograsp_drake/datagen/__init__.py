@@ -3,4 +3,5 @@ labels, Drake-rendered partial clouds with pseudo-ground-truth heatmaps, shards 
 a lazy PyTorch Dataset. See README.md. Light to import: no pydrake, no torch here."""
 
 # Bump when a change alters what the generator writes (shards carry it; the manifest too).
-DATAGEN_VERSION = "1"
+# 2: heatmaps normalised by the labels within r (heatmap.py); `relabel` upgrades version-1 data.
+DATAGEN_VERSION = "2"

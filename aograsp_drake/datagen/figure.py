@@ -58,7 +58,7 @@ def main(argv=None) -> int:
         ax.set_aspect("equal")
     for ax in axes.ravel():
         ax.axis("off")
-    figure.suptitle("pseudo-ground-truth heatmaps (k=15, λ+=2, λ−=0, r=4 cm), camera view", fontsize=10)
+    figure.suptitle("pseudo-ground-truth heatmaps (k=15, λ+=2, λ−=0, r=4 cm, normalised by labels within r), camera view", fontsize=10)
     figure.tight_layout()
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(args.out, dpi=110)

@@ -3,16 +3,26 @@
 The AO-Grasp pseudo-ground-truth heatmap: for each cloud point i, take its k nearest
 labelled grasp points G_i (positives and negatives alike) and
 
-    h_i = min(1, (1/k) * sum_{j in G_i} max(0, w_ij)),   w_ij = lambda_j * (1 - d_ij / r),
+    h_i = min(1, (1/n_i) * sum_{j in G_i} max(0, w_ij)),   w_ij = lambda_j * (1 - d_ij / r),
 
 with lambda_j = lambda_pos (2) for a successful grasp and lambda_neg (0) for a failed one,
 r = 4 cm; h_i = 0 when i's nearest *positive* grasp point is farther than r.
 
 Reading of the paper's weights: lambda scales the linear fall-off 1 - d/r, so a negative
-(lambda_neg = 0) contributes nothing but still takes one of the k slots, diluting the score
+(lambda_neg = 0) contributes nothing but still takes one of the slots, diluting the score
 where failures crowd around a success; lambda_pos = 2 lets a point whose neighbours are half
 positives at d = 0 reach 1. (Writing w_ij = 1 - lambda d/r literally would give every
 negative weight 1, i.e. make failures count as successes.)
+
+The normaliser n_i (`normalization`):
+- "within_radius" (default): the number of i's k nearest labels that lie within r, so h_i is
+  a distance-weighted local success rate. Measured on our data set (300 labelled grasps per
+  object state, a few per 4 cm ball), dividing by k instead pushed the heat of positive points
+  to a median of 0.05 (90th percentile 0.27; 0.3 % of all points >= 0.5): denser-than-binary
+  labels became weaker than binary ones, and a network regressing them never reaches the 0.5
+  threshold of the paper's F-score. With n_i = labels within r the median is 0.25 (90th
+  percentile 0.82), the paper's dense-label intent at our label density.
+- "k": the paper's formula as printed, n_i = k (it assumes a denser labelling than ours).
 """
 
 from __future__ import annotations
@@ -24,6 +34,8 @@ HEATMAP_K = 15
 LAMBDA_POS = 2.0
 LAMBDA_NEG = 0.0
 HEATMAP_RADIUS = 0.04
+HEATMAP_NORMALIZATIONS = ("within_radius", "k")
+HEATMAP_NORMALIZATION = "within_radius"
 # A labelled grasp point is "in" a cloud (visible) within this distance of a cloud point, and
 # a cloud point is a binary positive within this distance of a positive grasp point.
 VISIBLE_DISTANCE = 0.01
@@ -37,13 +49,17 @@ def pseudo_gt_heatmap(
     lambda_pos: float = LAMBDA_POS,
     lambda_neg: float = LAMBDA_NEG,
     radius: float = HEATMAP_RADIUS,
+    normalization: str = HEATMAP_NORMALIZATION,
 ) -> np.ndarray:
     """The dense heatmap (N,) float32 in [0, 1] of `points` (N, 3) from labelled grasp points
     `grasp_points` (M, 3) (same frame) with outcomes `grasp_success` (M,) bool.
 
-    With fewer than k labelled points, all of them are the neighbours but the sum is still
-    divided by k (the formula's normalisation does not depend on how many labels exist).
+    With fewer than k labelled points, all of them are the neighbours; with normalization "k"
+    the sum is still divided by k (the printed formula's normaliser does not depend on how many
+    labels exist).
     """
+    if normalization not in HEATMAP_NORMALIZATIONS:
+        raise ValueError(f"normalization must be one of {HEATMAP_NORMALIZATIONS}, got {normalization!r}")
     points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     grasp_points = np.asarray(grasp_points, dtype=np.float64).reshape(-1, 3)
     grasp_success = np.asarray(grasp_success, dtype=bool).reshape(-1)
@@ -64,8 +80,18 @@ def pseudo_gt_heatmap(
     indices = indices.reshape(candidates.size, num_neighbours)
     lambdas = np.where(grasp_success[indices], lambda_pos, lambda_neg)
     weights = np.maximum(0.0, lambdas * (1.0 - distances / radius))
-    heatmap[candidates] = np.minimum(1.0, weights.sum(axis=1) / k)
+    if normalization == "k":
+        normaliser = float(k)
+    else:  # >= 1: the nearest positive is within r
+        normaliser = np.maximum(1, (distances < radius).sum(axis=1))
+    heatmap[candidates] = np.minimum(1.0, weights.sum(axis=1) / normaliser)
     return heatmap
+
+
+def heatmap_parameters() -> dict:
+    """The heatmap settings a shard records (and the relabeller compares against)."""
+    return dict(k=HEATMAP_K, lambda_pos=LAMBDA_POS, lambda_neg=LAMBDA_NEG, radius=HEATMAP_RADIUS,
+                normalization=HEATMAP_NORMALIZATION, visible_distance=VISIBLE_DISTANCE)
 
 
 def near_mask(points, targets, distance: float = VISIBLE_DISTANCE) -> np.ndarray:

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from aograsp_drake.datagen import DATAGEN_VERSION
+from aograsp_drake.datagen.heatmap import heatmap_parameters
 from aograsp_drake.parallel import map_unordered, single_threaded_numerics
 from aograsp_drake.datagen.sampling import SamplingConfig
 from aograsp_drake.datagen.splits import check_categories, instance_seeds
@@ -85,7 +86,8 @@ def build_manifest(out_dir, units: list[WorkUnit], run_config: dict) -> dict:
     splits[split] = dict(run_config, complete=done == len(units), planned_shards=len(units),
                          instances=sorted(earlier_instances | {u.object_name for u in units}))
     return dict(format_version=FORMAT_VERSION, datagen_version=DATAGEN_VERSION,
-                object_generator_version=GENERATOR_VERSION, splits=splits, shards=shards)
+                object_generator_version=GENERATOR_VERSION, heatmap=heatmap_parameters(), splits=splits,
+                shards=shards)
 
 
 def _table(manifest: dict, split: str):

@@ -18,7 +18,7 @@ import numpy as np
 
 from aograsp_drake.datagen import DATAGEN_VERSION
 from aograsp_drake.datagen.heatmap import (
-    HEATMAP_K, HEATMAP_RADIUS, LAMBDA_NEG, LAMBDA_POS, VISIBLE_DISTANCE, binary_labels,
+    binary_labels, heatmap_parameters,
     mutual_correspondences, pseudo_gt_heatmap, visible_grasps,
 )
 from aograsp_drake.datagen.sampling import SamplingConfig, posed_handles, posed_part_boxes, sample_grasps
@@ -227,8 +227,7 @@ def run_work_unit(unit_or_dict) -> dict:
         summary, unit_key=unit.key(), unit=dict(dc.asdict(unit), out_dir=None),
         joint_positions=joint_positions, datagen_version=DATAGEN_VERSION,
         object_generator_version=GENERATOR_VERSION, object_metadata_name=metadata.get("name"),
-        heatmap=dict(k=HEATMAP_K, lambda_pos=LAMBDA_POS, lambda_neg=LAMBDA_NEG, radius=HEATMAP_RADIUS,
-                     visible_distance=VISIBLE_DISTANCE),
+        heatmap=heatmap_parameters(),
     )
     num_points = views.num_points
     arrays = dict(
