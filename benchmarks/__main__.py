@@ -66,7 +66,10 @@ def predict_rows(r):
             "batch 1", r["forward_batch1_wall_ms"], True),
         Row("ball query, 4 levels, batch 1", r["ball_query_wall_ms"], "ms",
             "naive per-centre loop", r["naive_ball_query_wall_ms"], True),
-    ]
+    ] + ([
+        Row("geometry (FPS, ball query, three-NN), 4 levels, compiled", r["geometry_compiled_wall_ms"], "ms",
+            "NumPy implementation", r["geometry_numpy_wall_ms"], True),
+    ] if "geometry_compiled_wall_ms" in r else [])
 
 
 def cloud_rows(r):

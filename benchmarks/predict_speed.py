@@ -11,17 +11,22 @@ process waits for a core):
 - its parts at batch 1: farthest-point sampling (all 4 levels), ball query + three-NN (all 4
   levels, one pass), and the learned layers (shared MLPs = the 1×1 convolutions, FP, head);
 - the ball query alone against the naive baseline, a per-centre Python loop over the same
-  exact distances, both over all 4 levels, the baseline run once (it is slow): the ratio.
+  exact distances, both over all 4 levels, the baseline run once (it is slow): the ratio;
+- the geometry (FPS + ball query + three-NN, 4 levels) and the forward pass at batch 1 with the
+  compiled loops (`pointnet2_kernels`, Numba) against the vectorised NumPy implementation, in
+  the same run (the rows above use whichever is active: compiled when Numba is installed).
 """
 
 import argparse
 import json
 import os
 import time
+from unittest import mock
 
 import numpy as np
 import torch
 
+from aograsp_drake.learning import pointnet2_kernels as kernels
 from aograsp_drake.learning import pointnet2_ops as ops
 from aograsp_drake.learning.pointscore_net import PointScoreNet
 from aograsp_drake.learning.preprocess import prepare_cloud
@@ -113,6 +118,19 @@ def main():
         naive_ms = (1e3 * (time.perf_counter() - w0), 1e3 * (time.process_time() - c0))
         rows.append(("batch 1: naive per-centre ball query (1 run)", *naive_ms))
 
+        def geometry():
+            backbone.geometry(single)
+
+        implementations = {}
+        for name, compiled in (("NumPy", False), ("compiled", True)):
+            if compiled and not kernels.AVAILABLE:
+                continue
+            with mock.patch.object(kernels, "AVAILABLE", compiled):
+                implementations[name] = (measure(geometry, args.runs), measure(forward(single), args.runs))
+        for name, (geometry_ms, forward_ms) in implementations.items():
+            rows.append((f"batch 1: geometry, 4 levels, {name}", *geometry_ms))
+            rows.append((f"batch 1: forward, {name} geometry", *forward_ms))
+
     print(f"PointScoreNet on CPU, 4096 points, torch threads = {args.threads}, "
           f"median of {args.runs} runs (batch 16: {args.batch16_runs})")
     print(f"{'':46s} {'wall ms':>9s} {'CPU ms':>9s}")
@@ -120,14 +138,22 @@ def main():
         print(f"{name:46s} {wall_ms:9.1f} {cpu_ms:9.1f}")
     print(f"ball query speed-up over the naive per-centre loop: {naive_ms[0] / ours[0]:.1f}x wall, "
           f"{naive_ms[1] / ours[1]:.1f}x CPU")
+    if len(implementations) == 2:
+        numpy_ms, compiled_ms = implementations["NumPy"][0], implementations["compiled"][0]
+        print(f"geometry speed-up of the compiled loops over NumPy: {numpy_ms[0] / compiled_ms[0]:.1f}x wall, "
+              f"{numpy_ms[1] / compiled_ms[1]:.1f}x CPU")
     target = "met" if rows[0][1] <= 60.0 else "not met"
     print(f"target <= 60 ms wall at batch 1: {target} ({rows[0][1]:.1f} ms)")
     if args.json:
         results = {"threads": args.threads, "runs": args.runs, "batch16_runs": args.batch16_runs}
         for key, (_, wall_ms, cpu_ms) in zip(("forward_batch1", "forward_batch16", "per_cloud_batch16", "fps",
                                                "ball_query_three_nn", "learned_layers", "ball_query",
-                                               "naive_ball_query"), rows, strict=True):
+                                               "naive_ball_query"), rows, strict=False):
             results[f"{key}_wall_ms"], results[f"{key}_cpu_ms"] = wall_ms, cpu_ms
+        for name, (geometry_ms, forward_ms) in implementations.items():
+            key = name.lower()
+            results[f"geometry_{key}_wall_ms"], results[f"geometry_{key}_cpu_ms"] = geometry_ms
+            results[f"forward_batch1_{key}_wall_ms"], results[f"forward_batch1_{key}_cpu_ms"] = forward_ms
         with open(args.json, "w") as f:
             json.dump(results, f, indent=2)
 

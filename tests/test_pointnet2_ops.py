@@ -5,15 +5,26 @@ from unittest import mock
 import numpy as np
 import pytest
 import torch
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from aograsp_drake.learning import pointnet2_kernels as kernels
 from aograsp_drake.learning import pointnet2_ops as ops
 
-SETTINGS = settings(max_examples=60, deadline=None)
+# The implementation fixture only flips a flag, so reusing it across hypothesis examples is safe.
+SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 
 
-pytestmark = pytest.mark.usefixtures("single_torch_thread")
+pytestmark = pytest.mark.usefixtures("single_torch_thread", "implementation")
+
+
+@pytest.fixture(params=["compiled", "numpy"], autouse=True)
+def implementation(request):
+    """Every test runs on both implementations of the rules: the compiled loops and NumPy."""
+    if request.param == "compiled" and not kernels.AVAILABLE:
+        pytest.skip("Numba is not installed: only the NumPy implementation runs")
+    with mock.patch.object(kernels, "AVAILABLE", request.param == "compiled"):
+        yield request.param
 
 
 def squared_distances_reference(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -17,6 +17,10 @@ unavoidable and documented here once: nvcc contracts the distance into fused mul
 last-ulp difference), and the FPS kernel's parallel argmax breaks *exact* float ties by thread
 order rather than by lowest index. Both only matter for exact float ties.
 
+Two implementations of each rule, bitwise identical: compiled loops (`pointnet2_kernels`,
+Numba; ~5x faster on a 4096-point cloud) when Numba is importable, else the vectorised NumPy
+code below. `use_compiled_kernels` says which runs.
+
 Layout: everything is point-major, coordinates (B, N, 3) and features (B, N, C), so that a
 gather moves whole contiguous feature rows and the shared MLPs are plain matrix products.
 Distance blocks are processed in chunks of about 1 MiB: on a CPU a (1024, 4096) float block is
@@ -25,6 +29,8 @@ Distance blocks are processed in chunks of about 1 MiB: on a CPU a (1024, 4096) 
 
 import numpy as np
 import torch
+
+from aograsp_drake.learning import pointnet2_kernels as kernels
 
 # Candidates kept per refresh in the farthest-point sampler (see `_farthest_point_sample_one`).
 # It trades the cost of a refresh (an argpartition over N plus an s×s distance block) against
@@ -138,6 +144,16 @@ def _farthest_point_sample_one(points_T: np.ndarray, npoint: int) -> np.ndarray:
     return chosen
 
 
+def use_compiled_kernels() -> bool:
+    """Whether the compiled loops run (Numba importable and not disabled with AOGRASP_DRAKE_NUMBA=0)."""
+    return kernels.AVAILABLE
+
+
+def _coordinates_T(xyz: torch.Tensor) -> np.ndarray:
+    """(B, 3, N) float32 C-contiguous NumPy copy of (B, N, 3) coordinates, for the kernels."""
+    return xyz.detach().to("cpu", torch.float32).transpose(1, 2).contiguous().numpy()
+
+
 def farthest_point_sample(xyz: torch.Tensor, npoint: int) -> torch.Tensor:
     """Farthest-point sampling, xyz (B, N, 3) -> (B, npoint) int64 indices.
 
@@ -148,6 +164,8 @@ def farthest_point_sample(xyz: torch.Tensor, npoint: int) -> torch.Tensor:
     """
     if xyz.ndim != 3 or xyz.shape[-1] != 3:
         raise ValueError(f"xyz must be (B, N, 3), got {tuple(xyz.shape)}")
+    if use_compiled_kernels():
+        return torch.from_numpy(kernels.farthest_point_sample(_coordinates_T(xyz), int(npoint))).to(xyz.device)
     points_T = xyz.detach().to("cpu", torch.float32).transpose(1, 2).contiguous().numpy()
     chosen = np.stack([_farthest_point_sample_one(cloud, npoint) for cloud in points_T])
     return torch.from_numpy(chosen).to(xyz.device)
@@ -243,12 +261,19 @@ def ball_query_and_three_nn(
     shared machine). CPU tensors only (the network's geometry always runs on the CPU); not
     differentiated.
     """
+    radius_sq = np.float32(radius) * np.float32(radius)
+    if use_compiled_kernels():
+        points_np, centres_np = _coordinates_T(points), _coordinates_T(centres)
+        neighbour_idx = torch.from_numpy(kernels.ball_query(points_np, centres_np, radius_sq, int(nsample)))
+        if not with_three_nn:
+            return neighbour_idx, None, None
+        nn_sq_dist, nn_idx = kernels.three_nn(points_np, centres_np)
+        return neighbour_idx, torch.from_numpy(np.sqrt(nn_sq_dist)), torch.from_numpy(nn_idx)
     batch, num_points = points.shape[:2]
     num_centres = centres.shape[1]
     num_rows = batch * num_centres
     points_T = points.detach().transpose(1, 2).contiguous().numpy()
     centres_T = centres.detach().transpose(1, 2).contiguous().numpy()
-    radius_sq = np.float32(radius) * np.float32(radius)
     chunks = _chunks(num_points, num_rows)
     chunk_size = min(num_points, chunks[0].stop) if chunks else 0
     buffers = [np.empty((batch, chunk_size, num_centres), dtype=np.float32) for _ in range(2)]
@@ -300,6 +325,9 @@ def ball_query(xyz: torch.Tensor, new_xyz: torch.Tensor, radius: float, nsample:
 def three_nn(unknown: torch.Tensor, known: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """The 3 nearest `known` (B, m >= 3, 3) points of every `unknown` (B, n, 3) point, nearest
     first, exact ties to the lowest index: (Euclidean distances (B, n, 3), indices (B, n, 3))."""
+    if use_compiled_kernels():
+        sq_dist, idx = kernels.three_nn(_coordinates_T(unknown), _coordinates_T(known))
+        return torch.from_numpy(np.sqrt(sq_dist)), torch.from_numpy(idx)
     unknown, known = unknown.detach(), known.detach()
     batch, n = unknown.shape[:2]
     known_T = known.transpose(1, 2).contiguous()
