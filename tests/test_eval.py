@@ -170,3 +170,20 @@ def test_heatmap_figure_of_a_checkpoint_on_a_suite_scene(tmp_path):
     save_pointscore_checkpoint(PointScoreNet(), checkpoint, {"note": "random init"})
     out = write_heatmap_figure(str(checkpoint), tmp_path / "heat.png", scenes=("closed_drawer_0",))
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_only_the_oracles_jobs_depend_on_the_data_sets_heatmap_settings(tmp_path):
+    from aograsp_drake.datagen.storage import write_json_atomic
+    from aograsp_drake.eval.jobs import job_key
+    from aograsp_drake.eval.sim import plan_sim_jobs
+
+    shard = dict(file="shards/Oven_1_s00.npz", split="test", category="Oven", instance="Oven:1", instance_seed=1,
+                 state="closed", state_index=0, clouds=20, unit_key="u")
+    specs = parse_policies("rigid,oracle", allow_oracle=True)
+    keys = []
+    for normalization in ("k", "within_radius"):
+        write_json_atomic(tmp_path / "manifest.json", dict(datagen_version="2", heatmap=dict(normalization=normalization),
+                                                          shards=[shard]))
+        keys.append({job["policy"]["name"]: job_key(job) for job in plan_sim_jobs(tmp_path, specs, clouds_per_state=4)})
+    assert keys[0]["rigid"] == keys[1]["rigid"]
+    assert keys[0]["oracle"] != keys[1]["oracle"]

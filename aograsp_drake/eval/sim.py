@@ -42,6 +42,7 @@ def plan_sim_jobs(data_dir, specs: list[PolicySpec], clouds_per_state: int | Non
     if not shards:
         raise SimEvalError(f"--data {data_dir}: no val/test shards; generate them with "
                            "`python -m aograsp_drake.datagen --split val|test ...`")
+    labels = dict(manifest.get("heatmap", {}), datagen_version=manifest.get("datagen_version"))
     jobs, taken = [], {}
     for s in sorted(shards, key=lambda s: (HELD_OUT_SPLITS.index(s["split"]), s["category"], s["instance_seed"], s["state_index"])):
         cell = (s["split"], s["category"], s["state"])
@@ -52,7 +53,9 @@ def plan_sim_jobs(data_dir, specs: list[PolicySpec], clouds_per_state: int | Non
         clouds = np.unique(np.linspace(0, s["clouds"] - 1, count).round().astype(int)).tolist()
         jobs += [dict(protocol="sim", data=str(data_dir), shard=s["file"], unit_key=s.get("unit_key", ""),
                       split=s["split"], category=s["category"], instance=s["instance"], state=s["state"],
-                      clouds=clouds, policy=spec.to_dict(), seed=seed)
+                      clouds=clouds, policy=spec.to_dict(), seed=seed,
+                      # The oracle ranks by the stored heatmaps: relabelled data is a new result.
+                      **({"heatmap": labels} if spec.name == ORACLE else {}))
                  for spec in specs]
     return jobs
 
