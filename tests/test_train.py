@@ -7,6 +7,7 @@ generator. Clouds are small (256 points) and batches 2: a training step on this 
 """
 
 import csv
+import dataclasses
 import math
 
 import numpy as np
@@ -238,6 +239,13 @@ def test_pretrain_siamese_runs_and_init_feeds_finetuning(tmp_path):
     # lr 0: the weights are the pre-trained ones (only BatchNorm running statistics move).
     for (name, a), b in zip(pretrained.named_parameters(), finetuned.parameters()):
         assert torch.equal(a, b), name
+    # The loss weights are settings of the run.
+    weighted_values = []
+    weighted = dataclasses.replace(finetune, out=str(tmp_path / "weighted"), hc_weight=0.5, mse_weight=40.0)
+    train(weighted, HandleBlobDataset(1, "finetune"), {}, log=quiet,
+          step_callback=lambda step, values: weighted_values.append(values))
+    (values,) = weighted_values
+    assert values["loss"] == pytest.approx(0.5 * values["hc"] + 40.0 * values["mse"], rel=1e-5)
 
 
 def test_cli_reports_a_missing_dataset_clearly(tmp_path):

@@ -47,6 +47,8 @@ from aograsp_drake.learning.losses import (
     DEFAULT_MARGIN_POS,
     DEFAULT_NUM_NEGATIVES,
     DEFAULT_NUM_PAIRS,
+    HC_WEIGHT,
+    MSE_WEIGHT,
     finetune_loss,
     hardest_contrastive_loss,
     heatmap_mse_loss,
@@ -91,6 +93,8 @@ class TrainConfig:
     log_every: int = 10
     labels: str = "dense"
     contrastive: bool = True
+    hc_weight: float = HC_WEIGHT  # fine-tuning loss hc_weight·L_HC + mse_weight·L_MSE (paper: 3, 1)
+    mse_weight: float = MSE_WEIGHT
     num_points: int = 4096
     num_pairs: int = DEFAULT_NUM_PAIRS
     num_negatives: int = DEFAULT_NUM_NEGATIVES
@@ -257,7 +261,7 @@ def training_losses(model: PointScoreNet, batch: dict, config: TrainConfig, gene
         mse = heatmap_mse_loss(scores, torch.cat([target, batch["target_b"].to(device)]))
     else:
         mse = heatmap_mse_loss(model.scores_from_features(features_a), target)
-    losses = {"loss": finetune_loss(mse, hc), "mse": mse}
+    losses = {"loss": finetune_loss(mse, hc, config.hc_weight, config.mse_weight), "mse": mse}
     if hc is not None:
         losses["hc"] = hc
     return losses
@@ -829,6 +833,10 @@ def build_arg_parser():
     parser.add_argument("--labels", choices=("dense", "binary"), default=defaults.labels)
     parser.add_argument("--no-contrastive", dest="contrastive", action="store_false",
                         help="finetune with L_MSE only (no view pairs)")
+    parser.add_argument("--hc-weight", type=float, default=defaults.hc_weight,
+                        help="weight of L_HC in the fine-tuning loss (paper: 3)")
+    parser.add_argument("--mse-weight", type=float, default=defaults.mse_weight,
+                        help="weight of L_MSE in the fine-tuning loss (paper: 1)")
     parser.add_argument("--num-points", type=int, default=defaults.num_points)
     parser.add_argument("--no-augment", dest="augment", action="store_false")
     parser.add_argument("--seed", type=int, default=defaults.seed)
