@@ -18,7 +18,7 @@ last-ulp difference), and the FPS kernel's parallel argmax breaks *exact* float 
 order rather than by lowest index. Both only matter for exact float ties.
 
 Two implementations of each rule, bitwise identical: compiled loops (`pointnet2_kernels`,
-Numba; ~5x faster on a 4096-point cloud) when Numba is importable, else the vectorised NumPy
+Numba; the whole geometry of a 4096-point cloud ~3x faster, `benchmarks/predict_speed.py`) when Numba is importable, else the vectorised NumPy
 code below. `use_compiled_kernels` says which runs.
 
 Layout: everything is point-major, coordinates (B, N, 3) and features (B, N, C), so that a
@@ -166,7 +166,7 @@ def farthest_point_sample(xyz: torch.Tensor, npoint: int) -> torch.Tensor:
         raise ValueError(f"xyz must be (B, N, 3), got {tuple(xyz.shape)}")
     if use_compiled_kernels():
         return torch.from_numpy(kernels.farthest_point_sample(_coordinates_T(xyz), int(npoint))).to(xyz.device)
-    points_T = xyz.detach().to("cpu", torch.float32).transpose(1, 2).contiguous().numpy()
+    points_T = _coordinates_T(xyz)
     chosen = np.stack([_farthest_point_sample_one(cloud, npoint) for cloud in points_T])
     return torch.from_numpy(chosen).to(xyz.device)
 
