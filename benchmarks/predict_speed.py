@@ -117,6 +117,7 @@ def main():
             assert torch.equal(naive, level.neighbour_idx), "baseline and vectorised ball query disagree"
         naive_ms = (1e3 * (time.perf_counter() - w0), 1e3 * (time.process_time() - c0))
         rows.append(("batch 1: naive per-centre ball query (1 run)", *naive_ms))
+        num_part_rows = len(rows)  # the rows with fixed JSON keys; the implementation rows follow
 
         def geometry():
             backbone.geometry(single)
@@ -148,7 +149,7 @@ def main():
         results = {"threads": args.threads, "runs": args.runs, "batch16_runs": args.batch16_runs}
         for key, (_, wall_ms, cpu_ms) in zip(("forward_batch1", "forward_batch16", "per_cloud_batch16", "fps",
                                                "ball_query_three_nn", "learned_layers", "ball_query",
-                                               "naive_ball_query"), rows, strict=False):
+                                               "naive_ball_query"), rows[:num_part_rows], strict=True):
             results[f"{key}_wall_ms"], results[f"{key}_cpu_ms"] = wall_ms, cpu_ms
         for name, (geometry_ms, forward_ms) in implementations.items():
             key = name.lower()
