@@ -6,6 +6,7 @@ generator. Clouds are small (256 points) and batches 2: a training step on this 
 ~1-3 s whatever the point count (the first set-abstraction level always has 1024 centres).
 """
 
+import collections
 import csv
 import dataclasses
 import math
@@ -23,7 +24,7 @@ from aograsp_drake.learning.augment import (
 )
 from aograsp_drake.learning.checkpoint import load_pointscore_checkpoint
 from aograsp_drake.learning.metrics import PointScoreMetrics, point_score_metrics
-from aograsp_drake.learning.train import TrainConfig, TrainingError, epoch_batches, train
+from aograsp_drake.learning.train import TrainConfig, TrainingError, epoch_batches, sampling_weights, train
 from tests.conftest import run_cli
 
 NUM_POINTS = 256
@@ -159,6 +160,27 @@ def test_epoch_batches_are_a_seeded_partition():
     assert batches == epoch_batches(7, 3, seed=0, epoch=2) and batches != epoch_batches(7, 3, seed=0, epoch=3)
 
 
+def test_weighted_epoch_batches_oversample_closed_states():
+    items = HandleBlobDataset(6, "finetune")  # odd indices closed
+    config = TrainConfig(mode="finetune", data="", out="", closed_weight=5.0)
+    weights = sampling_weights(items, config)
+    assert weights == [1.0, 5.0, 1.0, 5.0, 1.0, 5.0]
+    assert sampling_weights(items, dataclasses.replace(config, closed_weight=1.0)) is None
+    counts = collections.Counter()
+    for epoch in range(200):
+        batches = epoch_batches(6, 4, seed=0, epoch=epoch, weights=weights)
+        assert [len(b) for b in batches] == [4, 2]  # an epoch keeps its length
+        counts.update(index % 2 for index in sum(batches, []))
+    assert counts[1] / counts[0] == pytest.approx(5.0, rel=0.15)
+    assert epoch_batches(6, 4, 0, 3, weights) == epoch_batches(6, 4, 0, 3, weights)  # seeded
+    only_closed = epoch_batches(6, 3, 0, 0, weights=[0, 1, 0, 1, 0, 1])
+    assert {index % 2 for index in sum(only_closed, [])} == {1}
+    with pytest.raises(TrainingError, match="non-negative"):
+        epoch_batches(3, 1, 0, 0, weights=[0, 0, 0])
+    with pytest.raises(TrainingError, match="closed_weight"):
+        sampling_weights(items, dataclasses.replace(config, closed_weight=-1.0))
+
+
 # ---------------------------------------------------------------------------------------------
 # Training
 
@@ -218,6 +240,21 @@ def test_resume_continues_from_the_saved_step_exactly(tmp_path):
     assert straight["optimizer"]["state"][0]["step"] == split["optimizer"]["state"][0]["step"] == 3
     with (tmp_path / "split" / "metrics.csv").open(newline="") as stream:
         assert [int(row["step"]) for row in csv.DictReader(stream)] == [1, 2, 3]
+
+
+def test_resume_of_a_run_saved_before_a_setting_existed_uses_its_default(tmp_path):
+    items = HandleBlobDataset(4, "finetune")
+    train(small_config(tmp_path, max_steps=1, batch_size=1), items, {}, log=quiet)
+    state_path = tmp_path / "run" / "train_state.pt"
+    state = torch.load(state_path, weights_only=False)
+    del state["config"]["closed_weight"]  # as in runs saved before the setting was added
+    torch.save(state, state_path)
+    messages = []
+    summary = train(small_config(tmp_path, max_steps=2, batch_size=1, resume=True, closed_weight=3.0), items, {},
+                    log=messages.append)
+    assert summary["step"] == 2
+    assert torch.load(state_path, weights_only=False)["config"]["closed_weight"] == 1.0
+    assert any("keeping the saved closed_weight" in message for message in messages)
 
 
 def test_pretrain_siamese_runs_and_init_feeds_finetuning(tmp_path):

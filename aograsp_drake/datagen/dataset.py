@@ -45,6 +45,10 @@ class AOGraspDataset(Dataset):
     def __len__(self) -> int:
         return len(self._items)
 
+    def states(self) -> list[str]:
+        """The joint state of every item ("closed"/"open"), from the manifest alone."""
+        return [self.shards[shard_number]["state"] for shard_number in self._items[:, 0]]
+
     def _array(self, shard_number: int, name: str) -> np.ndarray:
         key = (shard_number, name)
         if key in self._cache:

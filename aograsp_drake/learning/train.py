@@ -95,6 +95,9 @@ class TrainConfig:
     contrastive: bool = True
     hc_weight: float = HC_WEIGHT  # fine-tuning loss hc_weight·L_HC + mse_weight·L_MSE (paper: 3, 1)
     mse_weight: float = MSE_WEIGHT
+    # Sampling weight of closed-state clouds relative to open ones (1: every item once per
+    # epoch). Closed states are a tenth of the clouds and their only positives are handles.
+    closed_weight: float = 1.0
     num_points: int = 4096
     num_pairs: int = DEFAULT_NUM_PAIRS
     num_negatives: int = DEFAULT_NUM_NEGATIVES
@@ -219,12 +222,37 @@ def collate_samples(samples: Sequence[dict]) -> dict:
     return batch
 
 
-def epoch_batches(num_items: int, batch_size: int, seed: int, epoch: int) -> list[list[int]]:
+def epoch_batches(num_items: int, batch_size: int, seed: int, epoch: int,
+                  weights: Sequence[float] | None = None) -> list[list[int]]:
     """The batches of one epoch: a permutation seeded by (seed, epoch), cut into batch_size
-    chunks (the last may be smaller, so that tiny datasets still train)."""
+    chunks (the last may be smaller, so that tiny datasets still train). With per-item
+    `weights`, the epoch is num_items draws with replacement in proportion to them instead."""
     generator = torch.Generator().manual_seed(seed * 1_000_003 + epoch)
-    order = torch.randperm(num_items, generator=generator).tolist()
+    if weights is None:
+        order = torch.randperm(num_items, generator=generator).tolist()
+    else:
+        weights = torch.as_tensor(weights, dtype=torch.float64)
+        if weights.shape != (num_items,) or not bool(torch.all(weights >= 0)) or not bool(weights.sum() > 0):
+            raise TrainingError(f"epoch weights must be {num_items} non-negative numbers, not all 0")
+        order = torch.multinomial(weights, num_items, replacement=True, generator=generator).tolist()
     return [order[start:start + batch_size] for start in range(0, num_items, batch_size)]
+
+
+def item_states(items: torch.utils.data.Dataset) -> list[str]:
+    """The joint state ("closed"/"open") of every item, from the index when the dataset has one
+    (AOGraspDataset.states(), no shard read) or else from the items themselves."""
+    if hasattr(items, "states"):
+        return list(items.states())
+    return [items[index]["state"] for index in range(len(items))]
+
+
+def sampling_weights(items: torch.utils.data.Dataset, config: TrainConfig) -> list[float] | None:
+    """Per-item epoch weights for config.closed_weight, or None (plain permutation)."""
+    if config.closed_weight == 1.0 or config.mode != "finetune":
+        return None
+    if config.closed_weight < 0:
+        raise TrainingError(f"closed_weight must be >= 0, got {config.closed_weight}")
+    return [config.closed_weight if state == "closed" else 1.0 for state in item_states(items)]
 
 
 def _step_seed(seed: int, step: int) -> int:
@@ -540,14 +568,17 @@ def _load_train_state(run_dir: Path) -> dict:
 
 
 def _merged_resume_config(saved: dict, requested: TrainConfig, log: Callable[[str], None]) -> TrainConfig:
-    merged = dict(saved)
+    # A setting newer than the saved run takes its default: the behaviour the run was trained with.
+    defaults = {field.name: field.default for field in dataclasses.fields(TrainConfig)}
+    merged = {**defaults, **saved}
     for name in TrainConfig.RUN_LIMITS:
         merged[name] = getattr(requested, name)
-    changed = [name for name, value in saved.items() if name not in TrainConfig.RUN_LIMITS
-               and name in requested.to_dict() and requested.to_dict()[name] != value and name not in ("init",)]
+    requested_values = requested.to_dict()
+    changed = [name for name, value in requested_values.items() if name not in TrainConfig.RUN_LIMITS
+               and name != "init" and value != merged[name]]
     if changed:
         log(f"resume: keeping the saved {', '.join(changed)} (only run limits can change on resume)")
-    return TrainConfig(**{key: merged[key] for key in requested.to_dict()})
+    return TrainConfig(**{key: merged[key] for key in requested_values})
 
 
 def train(
@@ -702,7 +733,8 @@ def train(
     speed_reported = False
     steps_this_run = 0
     stop_reason = None
-    batches = epoch_batches(len(train_samples), config.batch_size, config.seed, epoch)
+    weights = sampling_weights(train_items, config)
+    batches = epoch_batches(len(train_samples), config.batch_size, config.seed, epoch, weights)
     progress = Progress(
         TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
         TimeRemainingColumn(), TextColumn("{task.fields[status]}"), console=console,
@@ -776,7 +808,7 @@ def train(
             if epoch_done:
                 epoch += 1
                 batch_in_epoch = 0
-                batches = epoch_batches(len(train_samples), config.batch_size, config.seed, epoch)
+                batches = epoch_batches(len(train_samples), config.batch_size, config.seed, epoch, weights)
             due_validation = epoch_done or time.monotonic() - last_validation >= 60 * config.val_minutes
             if due_validation and eval_samples:
                 validate()
@@ -837,6 +869,8 @@ def build_arg_parser():
                         help="weight of L_HC in the fine-tuning loss (paper: 3)")
     parser.add_argument("--mse-weight", type=float, default=defaults.mse_weight,
                         help="weight of L_MSE in the fine-tuning loss (paper: 1)")
+    parser.add_argument("--closed-weight", type=float, default=defaults.closed_weight,
+                        help="sampling weight of closed-state clouds relative to open ones (fine-tuning; 1: uniform)")
     parser.add_argument("--num-points", type=int, default=defaults.num_points)
     parser.add_argument("--no-augment", dest="augment", action="store_false")
     parser.add_argument("--seed", type=int, default=defaults.seed)
