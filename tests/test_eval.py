@@ -63,9 +63,11 @@ def test_sim_report_counts_every_episode_in_its_cells():
     assert tally(records, lambda r: ["all"])[("rigid", "all")] == [1, 5]
 
 
-def _tiny_dataset(root):
+@pytest.fixture(scope="module")
+def tiny_dataset(tmp_path_factory):
     from aograsp_drake.datagen.run import generate, plan_units
 
+    root = tmp_path_factory.mktemp("data")
     units = (plan_units(root, "val", ["Box"], 1, num_states=2, num_views=2, num_trials=30, seed=0)
              + plan_units(root, "test", ["Oven"], 1, num_states=1, num_views=2, num_trials=30, seed=0))
     for split in ("val", "test"):
@@ -79,10 +81,10 @@ def _rows(path):
         return list(csv.DictReader(f))
 
 
-def test_quick_sim_evaluation_tables_count_the_episodes_and_resume_identically(tmp_path):
+def test_quick_sim_evaluation_tables_count_the_episodes_and_resume_identically(tmp_path, tiny_dataset):
     from aograsp_drake.eval.__main__ import main
 
-    data = _tiny_dataset(tmp_path / "data")
+    data = tiny_dataset
     out = tmp_path / "sim"
     def sim_args(out):
         return ["sim", "--data", str(data), "--policies", "rigid,random", "--quick", "--out", str(out),
@@ -102,6 +104,26 @@ def test_quick_sim_evaluation_tables_count_the_episodes_and_resume_identically(t
     again = tmp_path / "sim_again"
     assert main(sim_args(again)) == 0
     assert (again / "tables.csv").read_bytes() == first  # same seed -> identical tables
+
+
+def test_point_metrics_split_each_held_out_split_by_state(tmp_path, tiny_dataset):
+    from aograsp_drake.eval.__main__ import main
+    from aograsp_drake.learning.checkpoint import save_pointscore_checkpoint
+    from aograsp_drake.learning.pointscore_net import PointScoreNet
+
+    checkpoint = tmp_path / "random.pt"
+    save_pointscore_checkpoint(PointScoreNet(), checkpoint, {"note": "random init"})
+    out = tmp_path / "points"
+    assert main(["points", "--data", str(tiny_dataset), "--checkpoint", str(checkpoint), "--out", str(out)]) == 0
+    rows = {(r["split"], r["state"]): r for r in _rows(out / "tables.csv")}
+    # val: one closed and one open state of 2 clouds each; test: one closed state.
+    assert set(rows) == {("val", "all"), ("val", "closed"), ("val", "open"), ("test", "all"), ("test", "closed")}
+    assert [int(rows["val", s]["clouds"]) for s in ("all", "closed", "open")] == [4, 2, 2]
+    # The per-state rows partition the same clouds: their top-1 hits add up to the split's.
+    hits = {key: float(r["top1_positive_rate"]) * int(r["clouds"]) for key, r in rows.items()}
+    assert hits["val", "all"] == pytest.approx(hits["val", "closed"] + hits["val", "open"])
+    assert rows["test", "all"]["top1_positive_rate"] == rows["test", "closed"]["top1_positive_rate"]
+    assert "| aograsp:random | held-out train cat. | closed | 2 |" in (out / "report.md").read_text()
 
 
 def test_realworld_evaluation_runs_suite_scenes_with_the_arm(tmp_path):

@@ -13,8 +13,9 @@ PAPER_POINT_METRICS = {"full": (36.4, 73.1), "no pre-training": (33.5, 67.4),
 
 
 def point_metrics(specs, data_dir, max_clouds: int = 256, batch_size: int = 8) -> list[dict]:
-    """One record per (checkpoint, split): the metrics on at most `max_clouds` clouds spread
-    evenly over the split (the same clouds for every checkpoint)."""
+    """One record per (checkpoint, split, state): the metrics on at most `max_clouds` clouds
+    spread evenly over the split (the same clouds for every checkpoint), over all of them
+    (state "all") and over their closed and open states apart."""
     import torch
 
     from aograsp_drake.learning.checkpoint import load_pointscore_checkpoint
@@ -22,11 +23,12 @@ def point_metrics(specs, data_dir, max_clouds: int = 256, batch_size: int = 8) -
 
     config = TrainConfig(mode="finetune", data=str(data_dir), out="", val_max_clouds=max_clouds,
                          batch_size=batch_size, contrastive=False)
-    splits = {}
+    splits, states = {}, {}
     for split in HELD_OUT_SPLITS:
         items = open_generated_dataset(data_dir, split, "finetune")
         if len(items):
             splits[split] = TrainingSamples(items, config, train=False)
+            states[split] = items.states()
     if not splits:
         raise SimEvalError(f"--data {data_dir}: no val/test clouds to score")
     records = []
@@ -35,8 +37,9 @@ def point_metrics(specs, data_dir, max_clouds: int = 256, batch_size: int = 8) -
             continue  # the baselines' scores are not calibrated probabilities
         model, metadata = load_pointscore_checkpoint(spec.checkpoint, map_location="cpu")
         for split, samples in splits.items():
-            metrics = evaluate(model, samples, config, torch.device("cpu"))
-            records.append(dict(policy=spec.label, split=split, step=metadata.get("step"), **metrics))
+            metrics = evaluate(model, samples, config, torch.device("cpu"), groups=states[split])
+            for state, values in [("all", metrics), *metrics.pop("groups").items()]:
+                records.append(dict(policy=spec.label, split=split, state=state, step=metadata.get("step"), **values))
     return records
 
 
@@ -46,15 +49,15 @@ def build_points_report(records: list[dict], title: str, command: str = "") -> t
     lines = [f"# {title}", ""]
     if command:
         lines += ["Made with:", "", f"    {command}", ""]
-    header = ["checkpoint", "split", "clouds", "F-score %", "accuracy %", "precision %", "recall %",
+    header = ["checkpoint", "split", "states", "clouds", "F-score %", "accuracy %", "precision %", "recall %",
               "top-1 on positive %"]
-    rows = [[r["policy"], "held-out train cat." if r["split"] == "val" else "test cat.", str(r["clouds"]),
+    rows = [[r["policy"], "held-out train cat." if r["split"] == "val" else "test cat.", r["state"], str(r["clouds"]),
              *(f"{100 * r[k]:.1f}" for k in ("fscore", "accuracy", "precision", "recall", "top1_positive_rate"))]
             for r in records]
     lines += [markdown_table(header, rows), "", "The paper's Table V (PartNet-Mobility, not this benchmark):", "",
               markdown_table(["model", "F-score %", "accuracy %"],
                               [[k, f"{f:.1f}", f"{a:.1f}"] for k, (f, a) in PAPER_POINT_METRICS.items()]), ""]
-    csv_lines = ["policy,split,clouds,fscore,accuracy,precision,recall,top1_positive_rate,positive_fraction"]
-    csv_lines += [",".join(str(r[k]) for k in ("policy", "split", "clouds", "fscore", "accuracy", "precision", "recall",
+    csv_lines = ["policy,split,state,clouds,fscore,accuracy,precision,recall,top1_positive_rate,positive_fraction"]
+    csv_lines += [",".join(str(r[k]) for k in ("policy", "split", "state", "clouds", "fscore", "accuracy", "precision", "recall",
                                                "top1_positive_rate", "positive_fraction")) for r in records]
     return "\n".join(lines), "\n".join(csv_lines) + "\n"

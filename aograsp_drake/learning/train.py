@@ -348,20 +348,25 @@ def _finetune_selection_value(metrics: dict) -> float:
 
 
 @torch.no_grad()
-def evaluate(model: PointScoreNet, samples: TrainingSamples, config: TrainConfig, device: torch.device) -> dict[str, float]:
+def evaluate(model: PointScoreNet, samples: TrainingSamples, config: TrainConfig, device: torch.device,
+             groups: Sequence[str] | None = None) -> dict:
     """Validation of one held-out split, in eval mode, on at most val_max_clouds clouds spread
     evenly over the split. finetune: point-score metrics against heatmap > 0 (whatever the
-    training labels, so the ablations are scored alike); pretrain: the mean L_HC with fixed draws."""
+    training labels, so the ablations are scored alike); pretrain: the mean L_HC with fixed draws.
+    `groups` (finetune; a label per item, e.g. its joint state): the same clouds' metrics also
+    per label, under "groups" {label: metrics}."""
     was_training = model.training
     model.eval()
     count = len(samples)
     chosen = np.unique(np.linspace(0, count - 1, min(count, config.val_max_clouds)).round().astype(int)) if count else []
     try:
         metrics = PointScoreMetrics()
+        by_group: dict[str, PointScoreMetrics] = {}
         hc_values = []
         generator = torch.Generator().manual_seed(config.seed)
         for start in range(0, len(chosen), config.batch_size):
-            batch = collate_samples([samples[int(i)] for i in chosen[start:start + config.batch_size]])
+            indices = [int(i) for i in chosen[start:start + config.batch_size]]
+            batch = collate_samples([samples[i] for i in indices])
             points = batch["points"].to(device)
             if config.mode == "pretrain":
                 features = model.point_features(torch.cat([points, batch["points_b"].to(device)]))
@@ -371,12 +376,18 @@ def evaluate(model: PointScoreNet, samples: TrainingSamples, config: TrainConfig
                 )
                 hc_values.append(float(hc) * len(points))
             else:
-                metrics.update(model(points), batch["heatmap"].to(device))
+                scores, heatmap = model(points), batch["heatmap"].to(device)
+                metrics.update(scores, heatmap)
+                for row, index in enumerate(indices if groups is not None else ()):
+                    by_group.setdefault(groups[index], PointScoreMetrics()).update(scores[row], heatmap[row])
     finally:
         model.train(was_training)
     if config.mode == "pretrain":
         return {"hc": sum(hc_values) / len(chosen) if len(chosen) else float("nan"), "clouds": len(chosen)}
-    return metrics.compute()
+    result = metrics.compute()
+    if groups is not None:
+        result["groups"] = {label: by_group[label].compute() for label in sorted(by_group)}
+    return result
 
 
 # ---------------------------------------------------------------------------------------------
