@@ -103,6 +103,12 @@ def test_fscore_accuracy_and_top1_by_hand():
     for row in range(2):
         accumulator.update(scores[row], heatmap[row])
     assert accumulator.compute() == metrics
+    # Ranking, scores descending: 0.9+ 0.5- 0.49- 0.3- 0.2+ {0.1+ 0.1-} 0.0-. The positives come
+    # in at precision 1/1, 2/5 and 3/7 (the tie at 0.1 counts as one threshold): AP is their mean.
+    assert metrics["average_precision"] == pytest.approx((1 + 2 / 5 + 3 / 7) / 3)
+    # Best F: 0.5 at >= 0.9 and at >= 0.2, 0.6 at >= 0.1 (P 3/7, R 1).
+    assert metrics["best_fscore"] == pytest.approx(0.6)
+    assert metrics["best_threshold"] == pytest.approx(0.1, abs=1 / 4096)
 
 
 def test_metrics_of_a_random_half_classifier_match_the_papers_worst_row():
@@ -120,6 +126,9 @@ def test_metrics_with_nothing_predicted_or_positive():
     metrics = point_score_metrics(torch.zeros(1, 5), torch.zeros(1, 5))
     assert metrics["fscore"] == 0.0 and metrics["accuracy"] == 1.0 and metrics["top1_positive_rate"] == 0.0
     assert math.isnan(PointScoreMetrics().compute()["fscore"])
+    assert math.isnan(metrics["average_precision"]) and math.isnan(metrics["best_fscore"])  # no positive point
+    perfect = point_score_metrics(torch.tensor([[0.2, 0.1, 0.0]]), torch.tensor([[1.0, 0.0, 0.0]]))
+    assert perfect["average_precision"] == 1.0 and perfect["best_fscore"] == 1.0 and perfect["fscore"] == 0.0
 
 
 # ---------------------------------------------------------------------------------------------

@@ -50,14 +50,20 @@ def build_points_report(records: list[dict], title: str, command: str = "") -> t
     if command:
         lines += ["Made with:", "", f"    {command}", ""]
     header = ["checkpoint", "split", "states", "clouds", "F-score %", "accuracy %", "precision %", "recall %",
-              "top-1 on positive %"]
+              "top-1 on positive %", "AP %", "best F % (at score)"]
     rows = [[r["policy"], "held-out train cat." if r["split"] == "val" else "test cat.", r["state"], str(r["clouds"]),
-             *(f"{100 * r[k]:.1f}" for k in ("fscore", "accuracy", "precision", "recall", "top1_positive_rate"))]
+             *(f"{100 * r[k]:.1f}" for k in ("fscore", "accuracy", "precision", "recall", "top1_positive_rate",
+                                             "average_precision")),
+             f"{100 * r['best_fscore']:.1f} ({r['best_threshold']:.3f})"]
             for r in records]
-    lines += [markdown_table(header, rows), "", "The paper's Table V (PartNet-Mobility, not this benchmark):", "",
+    lines += [markdown_table(header, rows), "",
+              "F-score, accuracy, precision and recall threshold the scores at 0.5 (as the paper); AP (average "
+              "precision of the pooled points ranked by score) and the best F over all thresholds are ours: they "
+              "rank checkpoints whose scores are all below 0.5. Points with heatmap > 0 are the positives.", "",
+              "The paper's Table V (PartNet-Mobility, not this benchmark):", "",
               markdown_table(["model", "F-score %", "accuracy %"],
                               [[k, f"{f:.1f}", f"{a:.1f}"] for k, (f, a) in PAPER_POINT_METRICS.items()]), ""]
-    csv_lines = ["policy,split,state,clouds,fscore,accuracy,precision,recall,top1_positive_rate,positive_fraction"]
-    csv_lines += [",".join(str(r[k]) for k in ("policy", "split", "state", "clouds", "fscore", "accuracy", "precision", "recall",
-                                               "top1_positive_rate", "positive_fraction")) for r in records]
+    columns = ("policy", "split", "state", "clouds", "fscore", "accuracy", "precision", "recall", "top1_positive_rate",
+               "positive_fraction", "average_precision", "best_fscore", "best_threshold")
+    csv_lines = [",".join(columns)] + [",".join(str(r[k]) for k in columns) for r in records]
     return "\n".join(lines), "\n".join(csv_lines) + "\n"

@@ -13,14 +13,26 @@ Aggregation: counts (TP, FP, FN, TN) are pooled over every point of every cloud 
 (micro-averaging), so that clouds with no positive points (F undefined per cloud) still count.
 The top-1 rate is per cloud: the fraction of clouds whose highest-scoring point has heatmap > 0
 (the point a grasp would be planned at). Both thresholds are parameters.
+
+Threshold-free extras (ours, not the paper's): an under-confident model that scores every
+point below 0.5 has F = 0 whatever its ranking, so the same pooled points also give the
+average precision of the scores as a ranking of graspable points, and the best F over all
+score thresholds (with that threshold). Both come from score histograms per class
+(`HISTOGRAM_BINS` equal bins on [0, 1]: scores within one bin count as tied), so the memory
+stays constant however many clouds are pooled.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import torch
 
 SCORE_THRESHOLD = 0.5
 HEATMAP_THRESHOLD = 0.0
+HISTOGRAM_BINS = 4096
+
+
+def _empty_histogram() -> torch.Tensor:
+    return torch.zeros(HISTOGRAM_BINS, dtype=torch.float64)
 
 
 @dataclass
@@ -35,6 +47,8 @@ class PointScoreMetrics:
     true_negatives: int = 0
     top1_hits: int = 0
     clouds: int = 0
+    positive_histogram: torch.Tensor = field(default_factory=_empty_histogram)
+    negative_histogram: torch.Tensor = field(default_factory=_empty_histogram)
 
     def update(self, scores: torch.Tensor, heatmap: torch.Tensor) -> None:
         """scores, heatmap: (B, N) or (N,) for one cloud."""
@@ -49,19 +63,26 @@ class PointScoreMetrics:
         self.false_positives += int((predicted & ~positive).sum())
         self.false_negatives += int((~predicted & positive).sum())
         self.true_negatives += int((~predicted & ~positive).sum())
+        bins = (scores.double().clamp(0.0, 1.0) * HISTOGRAM_BINS).long().clamp_max(HISTOGRAM_BINS - 1).cpu()
+        positive_cpu = positive.cpu()
+        self.positive_histogram += torch.bincount(bins[positive_cpu], minlength=HISTOGRAM_BINS)
+        self.negative_histogram += torch.bincount(bins[~positive_cpu], minlength=HISTOGRAM_BINS)
         best = scores.argmax(dim=1, keepdim=True)
         self.top1_hits += int(positive.gather(1, best).sum())
         self.clouds += scores.shape[0]
 
     def compute(self) -> dict[str, float]:
         """{"fscore", "accuracy", "precision", "recall", "top1_positive_rate",
-        "positive_fraction"} as fractions in [0, 1] (NaN where undefined: nothing counted), and
-        "clouds". Precision (recall) is 0 when nothing is predicted (truly) positive, as is F."""
+        "positive_fraction", "average_precision", "best_fscore", "best_threshold"} as
+        fractions in [0, 1] (NaN where undefined: nothing counted, or no positive point for
+        the ranking metrics), and "clouds". Precision (recall) is 0 when nothing is predicted
+        (truly) positive, as is F."""
         points = self.true_positives + self.false_positives + self.false_negatives + self.true_negatives
         if points == 0:
             nan = float("nan")
             return {"fscore": nan, "accuracy": nan, "precision": nan, "recall": nan,
-                    "top1_positive_rate": nan, "positive_fraction": nan, "clouds": 0}
+                    "top1_positive_rate": nan, "positive_fraction": nan, "average_precision": nan,
+                    "best_fscore": nan, "best_threshold": nan, "clouds": 0}
         predicted_positive = self.true_positives + self.false_positives
         actual_positive = self.true_positives + self.false_negatives
         precision = self.true_positives / predicted_positive if predicted_positive else 0.0
@@ -74,8 +95,25 @@ class PointScoreMetrics:
             "recall": recall,
             "top1_positive_rate": self.top1_hits / self.clouds,
             "positive_fraction": actual_positive / points,
+            **self._ranking_metrics(),
             "clouds": self.clouds,
         }
+
+    def _ranking_metrics(self) -> dict[str, float]:
+        # Thresholds at the bins' lower edges, from the highest down: counts of scores >= each.
+        true_positives = self.positive_histogram.flip(0).cumsum(0)
+        predicted = true_positives + self.negative_histogram.flip(0).cumsum(0)
+        total_positive = float(true_positives[-1])
+        if total_positive == 0:
+            nan = float("nan")
+            return {"average_precision": nan, "best_fscore": nan, "best_threshold": nan}
+        precision = true_positives / predicted.clamp_min(1)
+        recall = true_positives / total_positive
+        recall_gain = torch.diff(recall, prepend=recall.new_zeros(1))
+        fscore = 2 * precision * recall / (precision + recall).clamp_min(1e-12)
+        best = int(fscore.argmax())
+        return {"average_precision": float((recall_gain * precision).sum()), "best_fscore": float(fscore[best]),
+                "best_threshold": (HISTOGRAM_BINS - 1 - best) / HISTOGRAM_BINS}
 
 
 def point_score_metrics(
