@@ -95,10 +95,10 @@ def test_dataset_items_have_the_documented_shapes(small_run):
     finetune = AOGraspDataset(out, split="train", mode="finetune")
     assert len(finetune) == 20
     categories = set()
-    states = finetune.states()  # from the manifest, no shard read
+    labels = {key: finetune.item_labels(key) for key in ("state", "category", "instance")}  # no shard read
     for i in range(len(finetune)):
         item = finetune[i]
-        assert item["state"] == states[i]
+        assert all(item[key] == labels[key][i] for key in labels)
         assert item["points"].shape == (NUM_POINTS, 3) and item["points"].dtype == np.float32
         assert item["heatmap"].shape == (NUM_POINTS,) and item["heatmap"].dtype == np.float32
         assert item["binary"].shape == (NUM_POINTS,) and item["binary"].dtype == np.float32

@@ -190,6 +190,20 @@ def test_weighted_epoch_batches_oversample_closed_states():
         sampling_weights(items, dataclasses.replace(config, closed_weight=-1.0))
 
 
+def test_balanced_categories_are_drawn_equally_often():
+    items = HandleBlobDataset(8, "finetune")  # odd indices closed
+    for index, item in enumerate(items.items):
+        item["category"] = "Box" if index < 6 else "Safe"
+    config = TrainConfig(mode="finetune", data="", out="", balance_categories=True)
+    weights = np.array(sampling_weights(items, config))
+    # 6 Box items and 2 Safe items: each Safe item is drawn 3x as often, the mean weight stays 1.
+    np.testing.assert_allclose(weights, [2 / 3] * 6 + [2.0] * 2)
+    # With closed_weight 3 as well: within a category closed items weigh 3x, categories stay equal.
+    weights = np.array(sampling_weights(items, dataclasses.replace(config, closed_weight=3.0)))
+    assert weights[1] == pytest.approx(3 * weights[0]) and weights[7] == pytest.approx(3 * weights[6])
+    assert weights[:6].sum() == pytest.approx(weights[6:].sum()) and weights.mean() == pytest.approx(1.0)
+
+
 # ---------------------------------------------------------------------------------------------
 # Training
 

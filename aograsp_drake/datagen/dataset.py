@@ -45,9 +45,12 @@ class AOGraspDataset(Dataset):
     def __len__(self) -> int:
         return len(self._items)
 
-    def states(self) -> list[str]:
-        """The joint state of every item ("closed"/"open"), from the manifest alone."""
-        return [self.shards[shard_number]["state"] for shard_number in self._items[:, 0]]
+    def item_labels(self, key: str) -> list[str]:
+        """A per-shard label of every item, from the manifest alone (no shard read): key
+        "state" ("closed"/"open"), "category" or "instance"."""
+        if key not in ("state", "category", "instance"):
+            raise ValueError(f"key must be state, category or instance, got {key!r}")
+        return [self.shards[shard_number][key] for shard_number in self._items[:, 0]]
 
     def _array(self, shard_number: int, name: str) -> np.ndarray:
         key = (shard_number, name)

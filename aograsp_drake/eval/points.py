@@ -28,7 +28,7 @@ def point_metrics(specs, data_dir, max_clouds: int = 256, batch_size: int = 8) -
         items = open_generated_dataset(data_dir, split, "finetune")
         if len(items):
             splits[split] = TrainingSamples(items, config, train=False)
-            states[split] = items.states()
+            states[split] = items.item_labels("state")
     if not splits:
         raise SimEvalError(f"--data {data_dir}: no val/test clouds to score")
     records = []

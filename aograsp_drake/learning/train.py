@@ -95,9 +95,11 @@ class TrainConfig:
     contrastive: bool = True
     hc_weight: float = HC_WEIGHT  # fine-tuning loss hc_weight·L_HC + mse_weight·L_MSE (paper: 3, 1)
     mse_weight: float = MSE_WEIGHT
-    # Sampling weight of closed-state clouds relative to open ones (1: every item once per
-    # epoch). Closed states are a tenth of the clouds and their only positives are handles.
+    # Fine-tuning draws (default: every item once per epoch). closed_weight: sampling weight of
+    # closed-state clouds relative to open ones (closed states are a tenth of the clouds and
+    # their only positives are handles); balance_categories: every category drawn equally often.
     closed_weight: float = 1.0
+    balance_categories: bool = False
     num_points: int = 4096
     num_pairs: int = DEFAULT_NUM_PAIRS
     num_negatives: int = DEFAULT_NUM_NEGATIVES
@@ -238,21 +240,31 @@ def epoch_batches(num_items: int, batch_size: int, seed: int, epoch: int,
     return [order[start:start + batch_size] for start in range(0, num_items, batch_size)]
 
 
-def item_states(items: torch.utils.data.Dataset) -> list[str]:
-    """The joint state ("closed"/"open") of every item, from the index when the dataset has one
-    (AOGraspDataset.states(), no shard read) or else from the items themselves."""
-    if hasattr(items, "states"):
-        return list(items.states())
-    return [items[index]["state"] for index in range(len(items))]
+def item_labels(items: torch.utils.data.Dataset, key: str) -> list[str]:
+    """A label ("state", "category") of every item, from the index when the dataset has one
+    (AOGraspDataset.item_labels, no shard read) or else from the items themselves."""
+    if hasattr(items, "item_labels"):
+        return list(items.item_labels(key))
+    return [items[index][key] for index in range(len(items))]
 
 
 def sampling_weights(items: torch.utils.data.Dataset, config: TrainConfig) -> list[float] | None:
-    """Per-item epoch weights for config.closed_weight, or None (plain permutation)."""
-    if config.closed_weight == 1.0 or config.mode != "finetune":
+    """Per-item epoch weights for config.closed_weight and config.balance_categories, or None
+    (a plain permutation). With balancing, each category's weights sum to the same total."""
+    if config.mode != "finetune" or (config.closed_weight == 1.0 and not config.balance_categories):
         return None
     if config.closed_weight < 0:
         raise TrainingError(f"closed_weight must be >= 0, got {config.closed_weight}")
-    return [config.closed_weight if state == "closed" else 1.0 for state in item_states(items)]
+    states = item_labels(items, "state")
+    weights = np.array([config.closed_weight if state == "closed" else 1.0 for state in states])
+    if config.balance_categories:
+        categories = np.array(item_labels(items, "category"))
+        for category in np.unique(categories):
+            members = categories == category
+            total = weights[members].sum()
+            weights[members] = weights[members] / total if total > 0 else 0.0
+        weights *= len(weights) / weights.sum()
+    return weights.tolist()
 
 
 def _step_seed(seed: int, step: int) -> int:
@@ -882,6 +894,8 @@ def build_arg_parser():
                         help="weight of L_MSE in the fine-tuning loss (paper: 1)")
     parser.add_argument("--closed-weight", type=float, default=defaults.closed_weight,
                         help="sampling weight of closed-state clouds relative to open ones (fine-tuning; 1: uniform)")
+    parser.add_argument("--balance-categories", action="store_true",
+                        help="fine-tuning draws every training category equally often")
     parser.add_argument("--num-points", type=int, default=defaults.num_points)
     parser.add_argument("--no-augment", dest="augment", action="store_false")
     parser.add_argument("--seed", type=int, default=defaults.seed)
