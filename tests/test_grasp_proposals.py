@@ -50,14 +50,21 @@ def test_nms_spreads_proposals_and_top_k_is_respected(bar_scene):
             > np.ptp([p.p_CG for p in clustered], axis=0).max())
 
 
-def test_proposals_are_sorted_by_score_then_quality(bar_scene):
+def test_proposals_are_sorted_by_score_times_quality_or_by_score(bar_scene):
     rng = np.random.default_rng(6)
     # Few distinct score levels force ties that quality must break.
     scores = np.round(rng.uniform(0.0, 1.0, len(bar_scene.points_C)), 1)
     proposals = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=20,
-                               nms_radius=0.01)
+                               nms_radius=0.01, ranking="score")
     keys = [(proposal.score, proposal.quality) for proposal in proposals]
     assert keys == sorted(keys, reverse=True)
+    by_product = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=20, nms_radius=0.01)
+    keys = [(proposal.score * proposal.quality, proposal.score) for proposal in by_product]
+    assert keys == sorted(keys, reverse=True)
+    # The product lets a clearly better grasp at a slightly lower score win: the orders differ.
+    assert [p.point_index for p in by_product] != [p.point_index for p in proposals]
+    with pytest.raises(ValueError, match="ranking"):
+        propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, ranking="quality")
     # Proposals come from the candidate pool: the 200 highest-scoring points.
     pool_floor = np.sort(scores)[-200]
     assert all(proposal.score >= pool_floor for proposal in proposals)

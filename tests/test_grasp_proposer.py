@@ -38,7 +38,8 @@ def test_proposals_are_in_world_and_ranked():
     scores, proposals = _evaluate(system, _cloud(points_C, normals_C), X_WC)
     assert len(scores) == len(points_C)
     assert 1 <= len(proposals) <= 5
-    assert [p.score for p in proposals] == sorted((p.score for p in proposals), reverse=True)
+    ranked = [p.score * p.quality for p in proposals]  # grasping.proposals.RANKING
+    assert ranked == sorted(ranked, reverse=True)
     for proposal in proposals:
         np.testing.assert_allclose(proposal.p_WPoint, X_WC @ points_C[proposal.point_index], atol=1e-9)
         # The TCP sits near its grasp point (the orientation module may centre it between the pads).

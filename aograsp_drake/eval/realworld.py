@@ -8,6 +8,7 @@ import csv
 from pathlib import Path
 
 from aograsp_drake.eval.policies import PolicySpec
+from aograsp_drake.grasping.proposals import RANKING
 from aograsp_drake.paths import REPO_ROOT
 
 SUITE_DIR = REPO_ROOT / "scenarios" / "realworld"
@@ -39,7 +40,8 @@ def plan_realworld_jobs(specs: list[PolicySpec], suite_dir: Path = SUITE_DIR, sc
         if scenes_per_cell is None or taken[cell] <= scenes_per_cell:
             rows.append(row)
     return [dict(protocol="realworld", scene=str(Path(suite_dir) / f"{row['name']}.yaml"), name=row["name"],
-                 state=row["state"], cell=row["cell"], object=row["object"], policy=spec.to_dict(), seed=seed)
+                 state=row["state"], cell=row["cell"], object=row["object"], policy=spec.to_dict(), seed=seed,
+                 proposal_ranking=RANKING)  # the runner's ranking: a change re-runs the episodes
             for row in rows for spec in specs]
 
 

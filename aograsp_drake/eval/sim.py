@@ -16,10 +16,12 @@ import numpy as np
 from aograsp_drake.datagen.splits import HELD_OUT_SPLITS
 from aograsp_drake.datagen.storage import load_manifest, shard_info
 from aograsp_drake.eval.policies import ORACLE, PolicySpec
+from aograsp_drake.grasping.proposals import RANKING
 
-# Top-1 is the highest-scoring point (ties broken by geometric quality), so the orientation
-# search needs only the few best points, not propose_grasps' default pool of 200.
-TOP1_CANDIDATE_POOL = 16
+# Top-1 is the best score x quality among the highest-scoring points: a pool of 64 (what the
+# ranking was chosen with, see grasping/proposals.py) costs a quarter of the default 200's
+# orientation search, and lower-scoring points rarely win the product.
+TOP1_CANDIDATE_POOL = 64
 NO_PROPOSAL = "no_proposal"
 
 
@@ -54,6 +56,7 @@ def plan_sim_jobs(data_dir, specs: list[PolicySpec], clouds_per_state: int | Non
         jobs += [dict(protocol="sim", data=str(data_dir), shard=s["file"], unit_key=s.get("unit_key", ""),
                       split=s["split"], category=s["category"], instance=s["instance"], state=s["state"],
                       clouds=clouds, policy=spec.to_dict(), seed=seed,
+                      proposals=dict(ranking=RANKING, candidate_pool=TOP1_CANDIDATE_POOL),
                       # The oracle ranks by the stored heatmaps: relabelled data is a new result.
                       **({"heatmap": labels} if spec.name == ORACLE else {}))
                  for spec in specs]
@@ -105,7 +108,8 @@ def run_sim_job(job: dict) -> list[dict]:
             scores = heatmaps[cloud].astype(np.float64) + 1e-6 * rng.random(len(points_C))
         else:
             scores = cached_policy_scorer(spec).score_points(points_C, normals_C, rng)
-        proposals = propose_grasps(points_C, normals_C, scores, top_k=1, candidate_pool=TOP1_CANDIDATE_POOL)
+        proposals = propose_grasps(points_C, normals_C, scores, top_k=1, candidate_pool=job["proposals"]["candidate_pool"],
+                                   ranking=job["proposals"]["ranking"])
         predict_time = time.perf_counter() - tic
         record = dict(protocol="sim", split=job["split"], category=job["category"], instance=job["instance"],
                       state=job["state"], shard=Path(job["shard"]).stem, cloud=int(cloud), policy=spec["label"],

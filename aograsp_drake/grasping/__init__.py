@@ -22,6 +22,7 @@ from aograsp_drake.grasping.orientations import (
     compute_grasp_orientations,
 )
 from aograsp_drake.grasping.proposals import (
+    RANKING,
     GraspProposal,
     grasp_poses_in_world,
     propose_grasps,
@@ -38,6 +39,7 @@ __all__ = [
     "compute_grasp_orientations",
     "grasp_poses_in_world",
     "POLICIES",
+    "RANKING",
     "make_point_scorer",
     "make_policy_scorer",
     "propose_grasps",

@@ -2,8 +2,16 @@
 
 As in the authors' pipeline, the highest-scoring points (a candidate pool, 200 by default)
 become grasp points; our geometric orientation module (`orientations`) gives each its gripper
-pose. Proposals are ranked by score (ties broken by geometric quality), thinned by greedy 3-D
-non-maximum suppression on the TCP positions, and the best `top_k` are returned.
+pose. Proposals are ranked by score x geometric quality (`RANKING`; the point is actionable and
+the grasp there holds; ties broken by score), thinned by greedy 3-D non-maximum suppression on
+the TCP positions, and the best `top_k` are returned. `ranking="score"` ranks by score alone
+(ties broken by quality), as the authors rank their points.
+
+Why the product: on every 4th training-split state (110 clouds, top-1 from a 64-point pool, the
+floating-gripper protocol) the shipped AO-Grasp weights succeed in 45/110 ranked by
+score x quality against 36/110 by score (`missed`, the gripper closing on nothing: 25 vs 46),
+and the rigid baseline in 23/110 against 22/110: the product helps an under-confident point
+scorer and does not hurt a geometric one.
 
 Each proposal carries the direction of motion for actuation as in the paper: the surface
 normal at the grasp point pointing away from the object (toward the camera), expressed in G.
@@ -20,6 +28,9 @@ from aograsp_drake.grasping.orientations import (
     clean_normals,
     compute_grasp_orientations,
 )
+
+RANKING = "score_x_quality"
+RANKINGS = (RANKING, "score")
 
 
 @dataclass
@@ -94,8 +105,10 @@ def propose_grasps(
     candidate_pool: int = 200,
     orientation_params: OrientationParams | None = None,
     min_quality: float = 0.0,
+    ranking: str = RANKING,
 ) -> list[GraspProposal]:
-    """Up to top_k grasp proposals, best first (highest score, then quality).
+    """Up to top_k grasp proposals, best first (`ranking`: highest score x quality, then score;
+    or "score": highest score, then quality).
 
     points_C, normals_C: (N, 3) in the camera frame, normals toward the camera; scores (N,).
     candidate_pool: how many of the highest-scoring points get an orientation.
@@ -104,6 +117,8 @@ def propose_grasps(
     authors keep every matched grasp).
     An empty cloud (or top_k <= 0) gives an empty list.
     """
+    if ranking not in RANKINGS:
+        raise ValueError(f"ranking must be one of {RANKINGS}, got {ranking!r}")
     points_C = np.asarray(points_C, dtype=np.float64).reshape(-1, 3)
     normals_C = np.asarray(normals_C, dtype=np.float64).reshape(-1, 3)
     scores = np.asarray(scores, dtype=np.float64).reshape(-1)
@@ -121,8 +136,11 @@ def propose_grasps(
     orientations = compute_grasp_orientations(points_C, normals_C, pool, orientation_params)
 
     pool_scores = scores[pool]
-    # np.lexsort sorts by the last key first: score descending, then quality descending.
-    order = np.lexsort((-orientations.quality, -pool_scores))
+    # np.lexsort sorts by the last key first.
+    if ranking == "score":
+        order = np.lexsort((-orientations.quality, -pool_scores))
+    else:
+        order = np.lexsort((-pool_scores, -(pool_scores * orientations.quality)))
     order = order[orientations.quality[order] >= min_quality]
     kept = order[_greedy_nms(orientations.p_CG[order], nms_radius, top_k)]
 
