@@ -22,7 +22,7 @@ from aograsp_drake.learning.augment import (
     remap_matches,
     self_matches,
 )
-from aograsp_drake.learning.checkpoint import load_pointscore_checkpoint
+from aograsp_drake.learning.checkpoint import METADATA_KEY, load_pointscore_checkpoint
 from aograsp_drake.learning.metrics import PointScoreMetrics, point_score_metrics
 from aograsp_drake.learning.train import TrainConfig, TrainingError, epoch_batches, sampling_weights, train
 from tests.conftest import run_cli
@@ -169,6 +169,16 @@ def test_epoch_batches_are_a_seeded_partition():
     assert batches == epoch_batches(7, 3, seed=0, epoch=2) and batches != epoch_batches(7, 3, seed=0, epoch=3)
 
 
+def test_best_checkpoint_is_chosen_by_average_precision_not_by_a_few_confident_points():
+    from aograsp_drake.learning.train import _finetune_selection_value
+
+    ranks_well = {"fscore": 0.005, "average_precision": 0.38, "top1_positive_rate": 0.477}
+    crosses_threshold = {"fscore": 0.021, "average_precision": 0.26, "top1_positive_rate": 0.328}
+    assert _finetune_selection_value(ranks_well) > _finetune_selection_value(crosses_threshold)
+    no_positives = {"fscore": 0.0, "average_precision": float("nan"), "top1_positive_rate": 0.0}
+    assert _finetune_selection_value(no_positives) == 0.0
+
+
 def test_weighted_epoch_batches_oversample_closed_states():
     items = HandleBlobDataset(6, "finetune")  # odd indices closed
     config = TrainConfig(mode="finetune", data="", out="", closed_weight=5.0)
@@ -235,6 +245,15 @@ def test_finetune_smoke_training_reduces_the_loss_and_writes_loadable_checkpoint
         assert metadata["user"]["config"]["mode"] == "finetune"
         assert "git_commit" in metadata["user"] and "data_manifest_sha256" in metadata["user"]
     assert load_pointscore_checkpoint(run / "best.pt")[1]["user"]["best"]["metrics"]["val"]["clouds"] == 1
+    # Every validation's weights stay, with their metrics (best.pt is one of them).
+    validated = sorted((run / "validated").glob("step_*.pt"))
+    assert [path.name for path in validated] == ["step_000002.pt", "step_000004.pt"]
+    best_step = load_pointscore_checkpoint(run / "best.pt")[1]["user"]["best"]["step"]
+    best_weights = torch.load(run / "best.pt", weights_only=True)
+    same = torch.load(run / "validated" / f"step_{best_step:06d}.pt", weights_only=True)
+    assert all(torch.equal(best_weights[k], same[k]) for k in best_weights if k != METADATA_KEY)
+    metrics = load_pointscore_checkpoint(validated[0])[1]["user"]["validation"]["val"]
+    assert 0.0 <= metrics["average_precision"] <= 1.0
     with (run / "metrics.csv").open(newline="") as stream:
         rows = list(csv.DictReader(stream))
     assert [int(r["step"]) for r in rows if r["train_loss"]] == list(range(1, 5))

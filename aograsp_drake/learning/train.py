@@ -61,6 +61,7 @@ EVAL_SPLITS = ("val", "test")
 STATE_NAME = "train_state.pt"
 LAST_NAME = "last.pt"
 BEST_NAME = "best.pt"
+VALIDATED_DIR = "validated"  # the weights of every validation, validated/step_000123.pt
 METRICS_NAME = "metrics.csv"
 CURVES_NAME = "curves.png"
 STATE_FORMAT_VERSION = 1
@@ -352,11 +353,28 @@ def measure_training_speed(
             "seconds_per_step": wall / steps}
 
 
+def _finite_or_none(value):
+    """value with every NaN/inf float replaced by None (checkpoint metadata is strict JSON; a
+    split without positive points has no average precision)."""
+    if isinstance(value, dict):
+        return {key: _finite_or_none(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite_or_none(item) for item in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
 def _finetune_selection_value(metrics: dict) -> float:
-    """best.pt's criterion in fine-tuning: the val F-score, ties broken by the top-1 rate (an
-    under-trained model scores every point below the 0.5 threshold, F = 0, and then the point a
-    grasp would be planned at is what still tells two checkpoints apart). Both are in [0, 1]."""
-    return metrics["fscore"] + 1e-3 * metrics["top1_positive_rate"]
+    """best.pt's criterion in fine-tuning: the val average precision of the point scores, ties
+    broken by the top-1 rate (both in [0, 1]). Not the F-score at 0.5: while the scores stay
+    under-confident a handful of points crossing 0.5 decides F; a run of ours went from
+    F 0.005 / AP 0.38 / top-1 47.7 % at one validation to F 0.021 / AP 0.26 / top-1 32.8 % at
+    the next, and F kept the worse weights."""
+    value = metrics.get("average_precision", float("nan"))
+    if not math.isfinite(value):
+        value = 0.0
+    return value + 1e-3 * metrics["top1_positive_rate"]
 
 
 @torch.no_grad()
@@ -718,7 +736,7 @@ def train(
         previous = best["value"]
         if previous is None or (value < previous if lower_is_better else value > previous):
             best.update(value=value, metrics=metrics, step=step)
-            save_pointscore_checkpoint(model, run_dir / BEST_NAME, published_metadata({"best": dict(best)}))
+            save_pointscore_checkpoint(model, run_dir / BEST_NAME, published_metadata({"best": _finite_or_none(dict(best))}))
 
     def validate() -> dict:
         row = {"step": step, "epoch": epoch, "wall_minutes": round((elapsed_before + time.monotonic() - run_start) / 60, 3)}
@@ -734,6 +752,9 @@ def train(
                             f"{split}_top1": metrics["top1_positive_rate"]})
             log(f"step {step} {split}: " + ", ".join(f"{k}={v:.4g}" for k, v in metrics.items() if isinstance(v, float)))
         metrics_log.append(row)
+        # Every validated model stays (a few MB each): a later choice is not bound to best.pt's.
+        save_pointscore_checkpoint(model, run_dir / VALIDATED_DIR / f"step_{step:06d}.pt",
+                                   published_metadata({"validation": _finite_or_none(results)}))
         if "val" in results:
             if config.mode == "pretrain":
                 consider_best(results["val"]["hc"], True, results)
@@ -742,7 +763,7 @@ def train(
         validated_at[0] = step
         return results
 
-    selection = "val F-score (then top-1)" if config.mode == "finetune" and "val" in eval_samples else (
+    selection = "val average precision (then top-1)" if config.mode == "finetune" and "val" in eval_samples else (
         "val L_HC" if "val" in eval_samples else "training-loss average")
     log(f"{config.mode}: {len(train_items)} training items, held out: "
         f"{', '.join(f'{k} {len(v)}' for k, v in eval_samples.items()) or 'none'}; device {device}, "
