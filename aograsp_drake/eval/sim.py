@@ -18,9 +18,9 @@ from aograsp_drake.datagen.storage import load_manifest, shard_info
 from aograsp_drake.eval.policies import ORACLE, PolicySpec
 from aograsp_drake.grasping.proposals import RANKING
 
-# Top-1 is the best score x quality among the highest-scoring points: a pool of 64 (what the
-# ranking was chosen with, see grasping/proposals.py) costs a quarter of the default 200's
-# orientation search, and lower-scoring points rarely win the product.
+# Top-1 is the best score x quality among the 64 highest-scoring points: the pool the ranking
+# was chosen with (grasping/proposals.py), a third of the runner's 200 and of its orientation
+# search, which runs once per evaluated cloud here.
 TOP1_CANDIDATE_POOL = 64
 NO_PROPOSAL = "no_proposal"
 
