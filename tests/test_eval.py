@@ -124,6 +124,12 @@ def test_point_metrics_split_each_held_out_split_by_state(tmp_path, tiny_dataset
     assert hits["val", "all"] == pytest.approx(hits["val", "closed"] + hits["val", "open"])
     assert rows["test", "all"]["top1_positive_rate"] == rows["test", "closed"]["top1_positive_rate"]
     assert "| aograsp:random | held-out train cat. | closed | 2 |" in (out / "report.md").read_text()
+    # One operating point per checkpoint: val's best-F threshold, on every split and state.
+    thresholds = {r["calibrated_threshold"] for r in rows.values()}
+    assert thresholds == {rows["val", "all"]["best_threshold"]}
+    assert float(rows["val", "all"]["calibrated_fscore"]) == pytest.approx(float(rows["val", "all"]["best_fscore"]),
+                                                                          nan_ok=True)  # NaN: val has no positive
+    assert "F % at val's threshold" in (out / "report.md").read_text()
 
 
 def test_realworld_evaluation_runs_suite_scenes_with_the_arm(tmp_path):

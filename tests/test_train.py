@@ -109,6 +109,19 @@ def test_fscore_accuracy_and_top1_by_hand():
     # Best F: 0.5 at >= 0.9 and at >= 0.2, 0.6 at >= 0.1 (P 3/7, R 1).
     assert metrics["best_fscore"] == pytest.approx(0.6)
     assert metrics["best_threshold"] == pytest.approx(0.1, abs=1 / 4096)
+    # At a threshold from elsewhere, from the same histograms: >= 0.25 flags 0.9+ 0.5- 0.49- 0.3-
+    # (TP 1, FP 3, FN 2, TN 2): F = 2 (1/4)(1/3) / (1/4 + 1/3) = 2/7, accuracy 3/8.
+    calibrated = accumulator.compute(calibrated_threshold=0.25)
+    assert calibrated["calibrated_fscore"] == pytest.approx(2 / 7)
+    assert calibrated["calibrated_accuracy"] == pytest.approx(3 / 8)
+    assert calibrated["calibrated_threshold"] == 0.25
+    # At the 0.5 threshold it is the plain F-score and accuracy; at the best one, the best F.
+    at_half = accumulator.compute(calibrated_threshold=0.5)
+    assert at_half["calibrated_fscore"] == pytest.approx(metrics["fscore"])
+    assert at_half["calibrated_accuracy"] == pytest.approx(metrics["accuracy"])
+    at_best = accumulator.compute(calibrated_threshold=metrics["best_threshold"])
+    assert at_best["calibrated_fscore"] == pytest.approx(metrics["best_fscore"])
+    assert math.isnan(accumulator.compute(calibrated_threshold=float("nan"))["calibrated_fscore"])
 
 
 def test_metrics_of_a_random_half_classifier_match_the_papers_worst_row():

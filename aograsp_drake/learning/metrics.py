@@ -19,7 +19,9 @@ point below 0.5 has F = 0 whatever its ranking, so the same pooled points also g
 average precision of the scores as a ranking of graspable points, and the best F over all
 score thresholds (with that threshold). Both come from score histograms per class
 (`HISTOGRAM_BINS` equal bins on [0, 1]: scores within one bin count as tied), so the memory
-stays constant however many clouds are pooled.
+stays constant however many clouds are pooled. `compute(calibrated_threshold=t)` adds F-score
+and accuracy at a threshold chosen elsewhere (e.g. the best one on another split), from the
+same histograms: a held-out operating point for a model whose score scale is not the paper's.
 """
 
 from dataclasses import dataclass, field
@@ -71,12 +73,14 @@ class PointScoreMetrics:
         self.top1_hits += int(positive.gather(1, best).sum())
         self.clouds += scores.shape[0]
 
-    def compute(self) -> dict[str, float]:
+    def compute(self, calibrated_threshold: float | None = None) -> dict[str, float]:
         """{"fscore", "accuracy", "precision", "recall", "top1_positive_rate",
         "positive_fraction", "average_precision", "best_fscore", "best_threshold"} as
         fractions in [0, 1] (NaN where undefined: nothing counted, or no positive point for
         the ranking metrics), and "clouds". Precision (recall) is 0 when nothing is predicted
-        (truly) positive, as is F."""
+        (truly) positive, as is F. With `calibrated_threshold` t, also "calibrated_threshold",
+        "calibrated_fscore" and "calibrated_accuracy": scores >= t predicted positive (t is
+        rounded to a histogram bin edge)."""
         points = self.true_positives + self.false_positives + self.false_negatives + self.true_negatives
         if points == 0:
             nan = float("nan")
@@ -96,8 +100,26 @@ class PointScoreMetrics:
             "top1_positive_rate": self.top1_hits / self.clouds,
             "positive_fraction": actual_positive / points,
             **self._ranking_metrics(),
+            **(self._at_threshold(calibrated_threshold) if calibrated_threshold is not None else {}),
             "clouds": self.clouds,
         }
+
+    def _at_threshold(self, threshold: float) -> dict[str, float]:
+        if not threshold == threshold:  # NaN: no threshold to calibrate with
+            nan = float("nan")
+            return {"calibrated_threshold": nan, "calibrated_fscore": nan, "calibrated_accuracy": nan}
+        edge = min(max(round(threshold * HISTOGRAM_BINS), 0), HISTOGRAM_BINS)
+        true_positives = float(self.positive_histogram[edge:].sum())
+        false_positives = float(self.negative_histogram[edge:].sum())
+        false_negatives = float(self.positive_histogram[:edge].sum())
+        true_negatives = float(self.negative_histogram[:edge].sum())
+        predicted, actual = true_positives + false_positives, true_positives + false_negatives
+        precision = true_positives / predicted if predicted else 0.0
+        recall = true_positives / actual if actual else 0.0
+        fscore = 2 * precision * recall / (precision + recall) if precision + recall > 0 else 0.0
+        points = predicted + false_negatives + true_negatives
+        return {"calibrated_threshold": edge / HISTOGRAM_BINS, "calibrated_fscore": fscore,
+                "calibrated_accuracy": (true_positives + true_negatives) / points if points else float("nan")}
 
     def _ranking_metrics(self) -> dict[str, float]:
         # Thresholds at the bins' lower edges, from the highest down: counts of scores >= each.

@@ -379,12 +379,14 @@ def _finetune_selection_value(metrics: dict) -> float:
 
 @torch.no_grad()
 def evaluate(model: PointScoreNet, samples: TrainingSamples, config: TrainConfig, device: torch.device,
-             groups: Sequence[str] | None = None) -> dict:
+             groups: Sequence[str] | None = None, calibrated_threshold: float | str | None = None) -> dict:
     """Validation of one held-out split, in eval mode, on at most val_max_clouds clouds spread
     evenly over the split. finetune: point-score metrics against heatmap > 0 (whatever the
     training labels, so the ablations are scored alike); pretrain: the mean L_HC with fixed draws.
     `groups` (finetune; a label per item, e.g. its joint state): the same clouds' metrics also
-    per label, under "groups" {label: metrics}."""
+    per label, under "groups" {label: metrics}. `calibrated_threshold` (finetune): metrics at
+    that score threshold too (`PointScoreMetrics.compute`); "own" takes this split's best-F
+    threshold over all its clouds, for the groups as well."""
     was_training = model.training
     model.eval()
     count = len(samples)
@@ -414,9 +416,11 @@ def evaluate(model: PointScoreNet, samples: TrainingSamples, config: TrainConfig
         model.train(was_training)
     if config.mode == "pretrain":
         return {"hc": sum(hc_values) / len(chosen) if len(chosen) else float("nan"), "clouds": len(chosen)}
-    result = metrics.compute()
+    if calibrated_threshold == "own":
+        calibrated_threshold = metrics.compute()["best_threshold"]
+    result = metrics.compute(calibrated_threshold)
     if groups is not None:
-        result["groups"] = {label: by_group[label].compute() for label in sorted(by_group)}
+        result["groups"] = {label: by_group[label].compute(calibrated_threshold) for label in sorted(by_group)}
     return result
 
 
