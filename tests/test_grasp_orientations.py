@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from aograsp_drake import gripper_geometry as gg
@@ -212,6 +212,7 @@ def test_bad_inputs_are_rejected_or_contained():
 @settings(max_examples=15, deadline=None)
 @given(seed=st.integers(0, 2**31 - 1), n_points=st.integers(1, 60),
        spread=st.floats(0.005, 0.3))
+@example(seed=2343, n_points=60, spread=0.0625)  # once gave columns of norm 1 - 1e-7 (float32 basis)
 def test_random_clouds_give_proper_frames(seed, n_points, spread):
     rng = np.random.default_rng(seed)
     points_C = rng.normal(0.0, spread, (n_points, 3)) + np.array([0.0, 0.0, 0.9])

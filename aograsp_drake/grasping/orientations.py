@@ -478,6 +478,9 @@ def _evaluate_chunk(points_ext, normals_ext, n_points, tree, candidates, params)
     z_axis = geometry.approach_C[rows, best_a]
     y_axis = (np.cos(angle) * geometry.b1_C[rows, best_a]
               + np.sin(angle) * geometry.b2_C[rows, best_a])
+    # The in-plane basis comes from float32 neighbourhood statistics: re-orthonormalise in
+    # float64 so that R_CG is a rotation to machine precision (downstream code inverts it).
+    y_axis = _normalize(y_axis - np.einsum("kd,kd->k", y_axis, z_axis)[:, None] * z_axis)[0]
     x_axis = np.cross(y_axis, z_axis)
     R_CG = np.stack([x_axis, y_axis, z_axis], axis=-1)
     p_CG = (points_ext[candidates] + params.grasp_depth * z_axis
