@@ -22,13 +22,12 @@ def closed_state_rows(checkpoint: str, data_dir: Path, shards: list[str], views:
     rows = []
     for shard in shards:
         with np.load(data_dir / "shards" / f"{shard}.npz") as data:
-            clouds_C, heatmaps, X_WC = data["points_C"][:views], data["heatmap"][:views], data["X_WC"][:views]
-        for view, (cloud_C, heatmap, X) in enumerate(zip(clouds_C, heatmaps, X_WC)):
+            clouds_C, heatmaps = data["points_C"][:views], data["heatmap"][:views]
+        for view, (cloud_C, heatmap) in enumerate(zip(clouds_C, heatmaps)):
             scores = score_cloud(model, cloud_C)
             positive = heatmap > 0
-            cloud_W = cloud_C @ X[:3, :3].T + X[:3, 3]
             top = int(np.argmax(scores))
-            gap = float(np.linalg.norm(cloud_W[positive] - cloud_W[top], axis=1).min()) if positive.any() else float("nan")
+            gap = float(np.linalg.norm(cloud_C[positive] - cloud_C[top], axis=1).min()) if positive.any() else float("nan")
             rows.append(dict(shard=shard, view=view, positives=int(positive.sum()), max_score=float(scores.max()),
                              positive_mean=float(scores[positive].mean()) if positive.any() else float("nan"),
                              positive_max=float(scores[positive].max()) if positive.any() else float("nan"),

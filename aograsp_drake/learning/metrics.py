@@ -24,6 +24,7 @@ and accuracy at a threshold chosen elsewhere (e.g. the best one on another split
 same histograms: a held-out operating point for a model whose score scale is not the paper's.
 """
 
+import math
 from dataclasses import dataclass, field
 
 import torch
@@ -87,11 +88,9 @@ class PointScoreMetrics:
             return {"fscore": nan, "accuracy": nan, "precision": nan, "recall": nan,
                     "top1_positive_rate": nan, "positive_fraction": nan, "average_precision": nan,
                     "best_fscore": nan, "best_threshold": nan, "clouds": 0}
-        predicted_positive = self.true_positives + self.false_positives
         actual_positive = self.true_positives + self.false_negatives
-        precision = self.true_positives / predicted_positive if predicted_positive else 0.0
-        recall = self.true_positives / actual_positive if actual_positive else 0.0
-        fscore = 2 * precision * recall / (precision + recall) if precision + recall > 0 else 0.0
+        precision, recall, fscore = _precision_recall_fscore(self.true_positives, self.false_positives,
+                                                             self.false_negatives)
         return {
             "fscore": fscore,
             "accuracy": (self.true_positives + self.true_negatives) / points,
@@ -105,7 +104,7 @@ class PointScoreMetrics:
         }
 
     def _at_threshold(self, threshold: float) -> dict[str, float]:
-        if not threshold == threshold:  # NaN: no threshold to calibrate with
+        if math.isnan(threshold):  # no threshold to calibrate with
             nan = float("nan")
             return {"calibrated_threshold": nan, "calibrated_fscore": nan, "calibrated_accuracy": nan}
         edge = min(max(round(threshold * HISTOGRAM_BINS), 0), HISTOGRAM_BINS)
@@ -113,11 +112,8 @@ class PointScoreMetrics:
         false_positives = float(self.negative_histogram[edge:].sum())
         false_negatives = float(self.positive_histogram[:edge].sum())
         true_negatives = float(self.negative_histogram[:edge].sum())
-        predicted, actual = true_positives + false_positives, true_positives + false_negatives
-        precision = true_positives / predicted if predicted else 0.0
-        recall = true_positives / actual if actual else 0.0
-        fscore = 2 * precision * recall / (precision + recall) if precision + recall > 0 else 0.0
-        points = predicted + false_negatives + true_negatives
+        fscore = _precision_recall_fscore(true_positives, false_positives, false_negatives)[2]
+        points = true_positives + false_positives + false_negatives + true_negatives
         return {"calibrated_threshold": edge / HISTOGRAM_BINS, "calibrated_fscore": fscore,
                 "calibrated_accuracy": (true_positives + true_negatives) / points if points else float("nan")}
 
@@ -136,6 +132,15 @@ class PointScoreMetrics:
         best = int(fscore.argmax())
         return {"average_precision": float((recall_gain * precision).sum()), "best_fscore": float(fscore[best]),
                 "best_threshold": (HISTOGRAM_BINS - 1 - best) / HISTOGRAM_BINS}
+
+
+def _precision_recall_fscore(true_positives, false_positives, false_negatives) -> tuple[float, float, float]:
+    """0 where undefined (nothing predicted or truly positive), as is F then."""
+    predicted, actual = true_positives + false_positives, true_positives + false_negatives
+    precision = true_positives / predicted if predicted else 0.0
+    recall = true_positives / actual if actual else 0.0
+    fscore = 2 * precision * recall / (precision + recall) if precision + recall > 0 else 0.0
+    return precision, recall, fscore
 
 
 def point_score_metrics(
