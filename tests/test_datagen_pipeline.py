@@ -109,6 +109,12 @@ def test_dataset_items_have_the_documented_shapes(small_run):
         # Camera frame: the object is in front of the camera.
         assert np.median(item["points"][:, 2]) > 0.5
     assert categories == set(TRAIN_CATEGORIES)
+    # "positives": the successful grasp trials of the item's object state (items run shard by shard).
+    successes = []
+    for shard in finetune.shards:
+        with np.load(out / shard["file"]) as data:
+            successes += [int(data["trial_success"].sum())] * shard["clouds"]
+    assert finetune.item_labels("positives") == successes
     pretrain = AOGraspDataset(out, split="train", mode="pretrain")
     assert len(pretrain) == 10  # one pair per state with 2 views
     item = pretrain[0]

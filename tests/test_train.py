@@ -213,6 +213,18 @@ def test_weighted_epoch_batches_oversample_closed_states():
         sampling_weights(items, dataclasses.replace(config, closed_weight=-1.0))
 
 
+def test_states_with_too_few_successful_trials_are_never_drawn():
+    items = HandleBlobDataset(6, "finetune")  # odd indices closed
+    for index, item in enumerate(items.items):
+        item["positives"] = [40, 0, 12, 3, 9, 50][index]
+    config = TrainConfig(mode="finetune", data="", out="", closed_weight=4.0, min_state_positives=10)
+    assert sampling_weights(items, config) == [1.0, 0.0, 1.0, 0.0, 0.0, 4.0]
+    drawn = set(sum(epoch_batches(6, 2, seed=0, epoch=0, weights=sampling_weights(items, config)), []))
+    assert drawn <= {0, 2, 5}
+    with pytest.raises(TrainingError, match="min_state_positives=51"):
+        sampling_weights(items, dataclasses.replace(config, min_state_positives=51))
+
+
 def test_balanced_categories_are_drawn_equally_often():
     items = HandleBlobDataset(8, "finetune")  # odd indices closed
     for index, item in enumerate(items.items):

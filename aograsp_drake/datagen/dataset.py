@@ -45,11 +45,12 @@ class AOGraspDataset(Dataset):
     def __len__(self) -> int:
         return len(self._items)
 
-    def item_labels(self, key: str) -> list[str]:
+    def item_labels(self, key: str) -> list:
         """A per-shard label of every item, from the manifest alone (no shard read): key
-        "state" ("closed"/"open"), "category" or "instance"."""
-        if key not in ("state", "category", "instance"):
-            raise ValueError(f"key must be state, category or instance, got {key!r}")
+        "state" ("closed"/"open"), "category", "instance", or "positives" (the number of
+        successful grasp trials of the item's object state, an int)."""
+        if key not in ("state", "category", "instance", "positives"):
+            raise ValueError(f"key must be state, category, instance or positives, got {key!r}")
         return [self.shards[shard_number][key] for shard_number in self._items[:, 0]]
 
     def _array(self, shard_number: int, name: str) -> np.ndarray:

@@ -101,6 +101,10 @@ class TrainConfig:
     # their only positives are handles); balance_categories: every category drawn equally often.
     closed_weight: float = 1.0
     balance_categories: bool = False
+    # States with fewer successful grasp trials than this are not drawn at all: a closed state
+    # whose handle is recessed or absent has an (almost) empty heatmap, and drawing it often
+    # (closed_weight) teaches "score nothing on closed objects" louder than any handle.
+    min_state_positives: int = 0
     num_points: int = 4096
     num_pairs: int = DEFAULT_NUM_PAIRS
     num_negatives: int = DEFAULT_NUM_NEGATIVES
@@ -241,8 +245,8 @@ def epoch_batches(num_items: int, batch_size: int, seed: int, epoch: int,
     return [order[start:start + batch_size] for start in range(0, num_items, batch_size)]
 
 
-def item_labels(items: torch.utils.data.Dataset, key: str) -> list[str]:
-    """A label ("state", "category") of every item, from the index when the dataset has one
+def item_labels(items: torch.utils.data.Dataset, key: str) -> list:
+    """A label ("state", "category", "positives") of every item, from the index when the dataset has one
     (AOGraspDataset.item_labels, no shard read) or else from the items themselves."""
     if hasattr(items, "item_labels"):
         return list(items.item_labels(key))
@@ -250,14 +254,21 @@ def item_labels(items: torch.utils.data.Dataset, key: str) -> list[str]:
 
 
 def sampling_weights(items: torch.utils.data.Dataset, config: TrainConfig) -> list[float] | None:
-    """Per-item epoch weights for config.closed_weight and config.balance_categories, or None
-    (a plain permutation). With balancing, each category's weights sum to the same total."""
-    if config.mode != "finetune" or (config.closed_weight == 1.0 and not config.balance_categories):
+    """Per-item epoch weights for config.closed_weight, config.min_state_positives and
+    config.balance_categories, or None (a plain permutation). With balancing, each category's
+    weights sum to the same total."""
+    if config.mode != "finetune" or (config.closed_weight == 1.0 and not config.balance_categories
+                                     and config.min_state_positives <= 0):
         return None
     if config.closed_weight < 0:
         raise TrainingError(f"closed_weight must be >= 0, got {config.closed_weight}")
     states = item_labels(items, "state")
     weights = np.array([config.closed_weight if state == "closed" else 1.0 for state in states])
+    if config.min_state_positives > 0:
+        weights[np.array(item_labels(items, "positives")) < config.min_state_positives] = 0.0
+        if not weights.any():
+            raise TrainingError(f"no training state has min_state_positives={config.min_state_positives} "
+                                "successful grasp trials")
     if config.balance_categories:
         categories = np.array(item_labels(items, "category"))
         for category in np.unique(categories):
@@ -919,6 +930,8 @@ def build_arg_parser():
                         help="weight of L_MSE in the fine-tuning loss (paper: 1)")
     parser.add_argument("--closed-weight", type=float, default=defaults.closed_weight,
                         help="sampling weight of closed-state clouds relative to open ones (fine-tuning; 1: uniform)")
+    parser.add_argument("--min-state-positives", type=int, default=defaults.min_state_positives,
+                        help="fine-tuning never draws object states with fewer successful grasp trials (0: all)")
     parser.add_argument("--balance-categories", action="store_true",
                         help="fine-tuning draws every training category equally often")
     parser.add_argument("--num-points", type=int, default=defaults.num_points)
