@@ -99,7 +99,7 @@ class PerceptionConfig:
 class PolicyConfig:
     """Which grasp-point scorer picks the grasp."""
 
-    name: str = "rigid"  # aograsp | rigid | random
+    name: str = "aograsp"  # aograsp | rigid | random
     checkpoint: str = ""  # aograsp: a point-score checkpoint; empty = the shipped weights.
     top_k: int = 10
 

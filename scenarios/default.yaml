@@ -5,4 +5,4 @@ simulation_duration: 12.0
 object:
   name: cabinet_cylindrical_hinge_left
 policy:
-  name: rigid
+  name: aograsp
