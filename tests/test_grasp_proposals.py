@@ -79,6 +79,25 @@ def test_candidate_pool_limits_where_proposals_come_from(bar_scene):
     assert {p.point_index for p in proposals} == set(np.argsort(-scores)[:3].tolist())
 
 
+def test_a_grasp_on_the_handle_pulls_along_the_door_normal_not_the_bars_side(bar_scene):
+    scores = _smooth_scores(bar_scene, bar_scene.truth["bar_center_C"], length=0.02)
+    door_normal_C = np.array([0.0, 0.0, -1.0])  # the door faces the camera
+    on_handle = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=5)
+    local = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=5, part_normal_radius=0.0)
+    for part, own in zip(on_handle, local):
+        assert part.point_index == own.point_index
+        # radius 0: the grasp point's own normal, unchanged.
+        normal_C = bar_scene.normals_C[own.point_index]
+        np.testing.assert_allclose(own.direction_of_motion_G,
+                                   own.X_CG[:3, :3].T @ (normal_C / np.linalg.norm(normal_C)), atol=1e-9)
+        motion_C = part.X_CG[:3, :3] @ part.direction_of_motion_G
+        assert motion_C @ door_normal_C > 0.9
+    # The bar's sides and top give some local normals far from the door's.
+    local_C = [p.X_CG[:3, :3] @ p.direction_of_motion_G for p in local]
+    assert min(m @ door_normal_C for m in local_C) < min(
+        (p.X_CG[:3, :3] @ p.direction_of_motion_G) @ door_normal_C for p in on_handle)
+
+
 def test_proposal_fields(bar_scene):
     scores = _smooth_scores(bar_scene, bar_scene.truth["bar_center_C"])
     proposals = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=5)
@@ -89,11 +108,7 @@ def test_proposal_fields(bar_scene):
         np.testing.assert_allclose(X_CG[3], [0.0, 0.0, 0.0, 1.0])
         np.testing.assert_allclose(X_CG[:3, :3].T @ X_CG[:3, :3], np.eye(3), atol=1e-9)
         assert np.linalg.det(X_CG[:3, :3]) == pytest.approx(1.0)
-        # Direction of motion: the outward surface normal at the grasp point, in G.
-        normal_C = bar_scene.normals_C[proposal.point_index]
-        np.testing.assert_allclose(proposal.direction_of_motion_G,
-                                   X_CG[:3, :3].T @ (normal_C / np.linalg.norm(normal_C)),
-                                   atol=1e-9)
+        # Direction of motion: unit, the part's outward surface normal around the grasp point, in G.
         assert np.linalg.norm(proposal.direction_of_motion_G) == pytest.approx(1.0)
         # Pulling away from the surface: mostly back along the approach (-z_G).
         assert proposal.direction_of_motion_G[2] < -0.5

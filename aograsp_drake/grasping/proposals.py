@@ -31,6 +31,9 @@ from aograsp_drake.grasping.orientations import (
 
 RANKING = "score_x_quality"
 RANKINGS = (RANKING, "score")
+# Wider than a handle's protrusion (2-4 cm), so the mean normal around a point on the handle
+# is dominated by the door or drawer front behind it.
+PART_NORMAL_RADIUS = 0.05
 
 
 @dataclass
@@ -96,6 +99,23 @@ def _greedy_nms(positions: np.ndarray, radius: float, max_keep: int) -> np.ndarr
     return np.array(kept, dtype=np.int64)
 
 
+def part_surface_normals(points_C: np.ndarray, normals_C: np.ndarray, indices: np.ndarray,
+                         radius: float) -> np.ndarray:
+    """Unit outward normals (K, 3) of the part's surface at points_C[indices]: the mean of the
+    camera-facing normals within `radius` of each point, so that a grasp on a handle bar pulls
+    along the door's normal rather than along the bar's side or top (the local normal there is
+    sideways, and pulling sideways moves neither a hinged door nor a drawer). Where the mean
+    cancels out (< 0.1 of unit length) or radius <= 0, the point's own normal."""
+    own_C = clean_normals(points_C[indices], normals_C[indices])
+    if radius <= 0.0 or len(indices) == 0:
+        return own_C
+    unit_C = clean_normals(points_C, normals_C)
+    near = np.linalg.norm(points_C[indices, None, :] - points_C[None, :, :], axis=-1) < radius  # (K, N)
+    mean_C = near.astype(np.float64) @ unit_C / near.sum(axis=1, keepdims=True)
+    length = np.linalg.norm(mean_C, axis=1, keepdims=True)
+    return np.where(length >= 0.1, mean_C / np.maximum(length, 1e-12), own_C)
+
+
 def propose_grasps(
     points_C: np.ndarray,
     normals_C: np.ndarray,
@@ -106,6 +126,7 @@ def propose_grasps(
     orientation_params: OrientationParams | None = None,
     min_quality: float = 0.0,
     ranking: str = RANKING,
+    part_normal_radius: float = PART_NORMAL_RADIUS,
 ) -> list[GraspProposal]:
     """Up to top_k grasp proposals, best first (`ranking`: highest score x quality, then score;
     or "score": highest score, then quality).
@@ -115,6 +136,8 @@ def propose_grasps(
     nms_radius: proposals' TCP positions are at least this far apart (m).
     min_quality: drop candidates whose geometric quality is below this (0 keeps all, as the
     authors keep every matched grasp).
+    part_normal_radius: the direction of motion is the mean outward normal of the points within
+    this radius of the grasp point (m; 0: the grasp point's own normal).
     An empty cloud (or top_k <= 0) gives an empty list.
     """
     if ranking not in RANKINGS:
@@ -144,9 +167,9 @@ def propose_grasps(
     order = order[orientations.quality[order] >= min_quality]
     kept = order[_greedy_nms(orientations.p_CG[order], nms_radius, top_k)]
 
-    unit_normals_C = clean_normals(points_C[pool[kept]], normals_C[pool[kept]])
-    # Direction of motion: the outward surface normal n_C expressed in G, R_GC n_C.
-    direction_G = np.einsum("kji,kj->ki", orientations.R_CG[kept], unit_normals_C)
+    # Direction of motion: the outward normal n_C of the part's surface, expressed in G (R_GC n_C).
+    direction_C = part_surface_normals(points_C, normals_C, pool[kept], part_normal_radius)
+    direction_G = np.einsum("kji,kj->ki", orientations.R_CG[kept], direction_C)
     proposals = []
     for row, i in enumerate(kept):
         X_CG = np.eye(4)
