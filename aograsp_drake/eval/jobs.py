@@ -1,9 +1,10 @@
 """The evaluation's job store: independent jobs, run on local processes or Ray, each job's
 records saved atomically under OUT/episodes/<key>.json as soon as it finishes.
 
-A job is a plain dict; its key hashes everything that determines its result (protocol, scene
-or shard, policy specs with checkpoint hashes, seed, sizes), so re-running the same command
-after a kill skips what is finished and never mixes results of different settings. No pydrake.
+A job is a plain dict; its key hashes the job's inputs (protocol, scene or shard, policy specs
+with checkpoint hashes, seed, sizes), so re-running the same command after a kill skips what is
+finished and never mixes results of different settings. The code is not part of the key: after
+changing what an episode does, delete OUT/episodes/. No pydrake.
 """
 
 from __future__ import annotations
