@@ -26,12 +26,13 @@ def closed_state_rows(checkpoint: str, data_dir: Path, shards: list[str], views:
         for view, (cloud_C, heatmap) in enumerate(zip(clouds_C, heatmaps)):
             scores = score_cloud(model, cloud_C)
             positive = heatmap > 0
-            top = int(np.argmax(scores))
-            gap = float(np.linalg.norm(cloud_C[positive] - cloud_C[top], axis=1).min()) if positive.any() else float("nan")
-            rows.append(dict(shard=shard, view=view, positives=int(positive.sum()), max_score=float(scores.max()),
-                             positive_mean=float(scores[positive].mean()) if positive.any() else float("nan"),
-                             positive_max=float(scores[positive].max()) if positive.any() else float("nan"),
-                             top1_to_positive_m=gap))
+            row = dict(shard=shard, view=view, positives=int(positive.sum()), max_score=float(scores.max()),
+                       positive_mean=float("nan"), positive_max=float("nan"), top1_to_positive_m=float("nan"))
+            if positive.any():
+                top = int(np.argmax(scores))
+                row.update(positive_mean=float(scores[positive].mean()), positive_max=float(scores[positive].max()),
+                           top1_to_positive_m=float(np.linalg.norm(cloud_C[positive] - cloud_C[top], axis=1).min()))
+            rows.append(row)
     return rows
 
 

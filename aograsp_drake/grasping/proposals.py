@@ -106,10 +106,10 @@ def part_surface_normals(points_C: np.ndarray, normals_C: np.ndarray, indices: n
     along the door's normal rather than along the bar's side or top (the local normal there is
     sideways, and pulling sideways moves neither a hinged door nor a drawer). Where the mean
     cancels out (< 0.1 of unit length) or radius <= 0, the point's own normal."""
-    own_C = clean_normals(points_C[indices], normals_C[indices])
     if radius <= 0.0 or len(indices) == 0:
-        return own_C
+        return clean_normals(points_C[indices], normals_C[indices])
     unit_C = clean_normals(points_C, normals_C)
+    own_C = unit_C[indices]
     near = np.linalg.norm(points_C[indices, None, :] - points_C[None, :, :], axis=-1) < radius  # (K, N)
     mean_C = near.astype(np.float64) @ unit_C / near.sum(axis=1, keepdims=True)
     length = np.linalg.norm(mean_C, axis=1, keepdims=True)
