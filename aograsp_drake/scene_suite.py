@@ -7,6 +7,12 @@ cabinet with each of its 4 hinge axes (handles cycled), the drawer, a microwave,
 oven and the cardboard box (8 cells). Each scene is a normal scenario YAML runnable by
 `python -m aograsp_drake.run`, with a comment header naming its cell. Seeded: the same seed
 writes byte-identical files. No pydrake here.
+
+The procedural development suite (`make-suite procedural`) places held-out procedural
+instances (the `val` split by default: train categories, instance seeds nothing trains on) in
+the same arm set-up, one closed and one open cell per category. Arm-side choices (proposal
+ranking, direction of motion, planner settings) are made on it, so that the real-world-style
+suite stays a test set.
 """
 
 import dataclasses as dc
@@ -15,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, instance_seeds
 from aograsp_drake.objects import resolve_object
 from aograsp_drake.objects.viewpoints import posed_bbox, sample_camera_pose, sample_open_joint_state
 
@@ -22,6 +29,8 @@ SCENES_PER_CELL = 8
 HANDLES = ("cylindrical", "lshaped", "smooth_hold", "textured_hold")
 HINGES = ("left", "right", "up", "down")
 MICROWAVES = ("microwave_a", "microwave_b")
+PROCEDURAL_SCENES_PER_CELL = 4
+PROCEDURAL_INSTANCES_PER_CATEGORY = 2
 TABLE_HEIGHT = 0.35  # m: the objects stand on a support block, as on a table.
 ROBOT_STANDOFF = 0.70  # m from the object's front face to the robot's base.
 
@@ -40,7 +49,7 @@ class SceneSpec:
     random_seed: int
 
 
-def _cells() -> list[tuple[str, str, list[str]]]:
+def _realworld_cells() -> list[tuple[str, str, list[str]]]:
     """(state, cell, object names cycled over its scenes) in the paper's proportions."""
     cells = []
     for handle in HANDLES:
@@ -54,6 +63,16 @@ def _cells() -> list[tuple[str, str, list[str]]]:
     return cells
 
 
+def _procedural_cells(split: str, instances_per_category: int) -> list[tuple[str, str, list[str]]]:
+    """A closed and an open cell per category of the split, its instances cycled."""
+    cells = []
+    for state in ("closed", "open"):
+        for category in SPLIT_CATEGORIES[split]:
+            names = [f"{category}:{seed}" for seed in instance_seeds(split, instances_per_category)]
+            cells.append((state, f"category={category}", names))
+    return cells
+
+
 def _rpy_deg(R: np.ndarray) -> tuple:
     """Roll-pitch-yaw (deg, Drake's extrinsic x-y-z convention) of a rotation matrix."""
     pitch = math.asin(max(-1.0, min(1.0, -R[2, 0])))
@@ -62,11 +81,11 @@ def _rpy_deg(R: np.ndarray) -> tuple:
     return tuple(round(math.degrees(a), 4) + 0.0 for a in (roll, pitch, yaw))  # + 0.0: no "-0"
 
 
-def realworld_scene_specs(seed: int = 0) -> list[SceneSpec]:
+def _scene_specs(cells, scenes_per_cell: int, seed: int) -> list[SceneSpec]:
     rng = np.random.default_rng(seed)
     specs = []
-    for state, cell, names in _cells():
-        for i in range(SCENES_PER_CELL):
+    for state, cell, names in cells:
+        for i in range(scenes_per_cell):
             object_name = names[i % len(names)]
             metadata = resolve_object(object_name).metadata
             joints = sample_open_joint_state(metadata, rng) if state == "open" else {}
@@ -75,7 +94,7 @@ def realworld_scene_specs(seed: int = 0) -> list[SceneSpec]:
             front = float(metadata["bbox"]["max"][0])
             specs.append(
                 SceneSpec(
-                    name=f"{state}_{cell.split('=')[1]}_{i}",
+                    name=f"{state}_{cell.split('=')[1].lower()}_{i}",
                     state=state,
                     cell=cell,
                     object_name=object_name,
@@ -90,15 +109,27 @@ def realworld_scene_specs(seed: int = 0) -> list[SceneSpec]:
     return specs
 
 
+def realworld_scene_specs(seed: int = 0) -> list[SceneSpec]:
+    return _scene_specs(_realworld_cells(), SCENES_PER_CELL, seed)
+
+
+def procedural_scene_specs(seed: int = 0, split: str = "val", scenes_per_cell: int = PROCEDURAL_SCENES_PER_CELL,
+                           instances_per_category: int = PROCEDURAL_INSTANCES_PER_CATEGORY) -> list[SceneSpec]:
+    return _scene_specs(_procedural_cells(split, instances_per_category), scenes_per_cell, seed)
+
+
 def _vec(values) -> str:
     return "[" + ", ".join(f"{float(v):.6g}" for v in values) + "]"
 
 
-def scene_yaml(spec: SceneSpec) -> str:
+SUITE_TITLES = {"realworld": "Real-world-style suite", "procedural": "Procedural development suite"}
+
+
+def scene_yaml(spec: SceneSpec, suite: str = "realworld") -> str:
     joints = "".join(f"    {name}: {q:.6g}\n" for name, q in spec.joint_positions.items())
     return (
-        f"# Real-world-style suite scene {spec.name}: {spec.state} state, cell {spec.cell}.\n"
-        "# Written by `python -m aograsp_drake.scenes make-suite realworld`; edit the generator, not this file.\n"
+        f"# {SUITE_TITLES[suite]} scene {spec.name}: {spec.state} state, cell {spec.cell}.\n"
+        f"# Written by `python -m aograsp_drake.scenes make-suite {suite}`; edit the generator, not this file.\n"
         f"random_seed: {spec.random_seed}\n"
         "object:\n"
         f"  name: {spec.object_name}\n"
@@ -117,13 +148,21 @@ def scene_yaml(spec: SceneSpec) -> str:
 
 def write_realworld_suite(out_dir: Path, seed: int = 0) -> list[Path]:
     """Writes the 120 scene YAMLs and an index (`suite.csv`: name, state, cell, object)."""
+    return write_suite(out_dir, realworld_scene_specs(seed), "realworld")
+
+
+def write_procedural_suite(out_dir: Path, seed: int = 0, split: str = "val") -> list[Path]:
+    """Writes the procedural development suite's scene YAMLs and its `suite.csv`."""
+    return write_suite(out_dir, procedural_scene_specs(seed, split), "procedural")
+
+
+def write_suite(out_dir: Path, specs: list[SceneSpec], suite: str) -> list[Path]:
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    specs = realworld_scene_specs(seed)
     paths = []
     for spec in specs:
         path = out_dir / f"{spec.name}.yaml"
-        path.write_text(scene_yaml(spec))
+        path.write_text(scene_yaml(spec, suite))
         paths.append(path)
     index = "name,state,cell,object\n" + "".join(f"{s.name},{s.state},{s.cell},{s.object_name}\n" for s in specs)
     (out_dir / "suite.csv").write_text(index)

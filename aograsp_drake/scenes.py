@@ -224,18 +224,26 @@ def make_parser() -> argparse.ArgumentParser:
     sheet.add_argument("--supersample", type=int, default=2)
     sheet.set_defaults(func=cmd_contact_sheet)
     suite = sub.add_parser("make-suite", help="write a suite of scenario YAMLs")
-    suite.add_argument("suite", choices=["realworld"], help="realworld: the paper's 120 hardware-style scenes")
-    suite.add_argument("--out", default="scenarios/realworld")
+    suite.add_argument("suite", choices=["realworld", "procedural"],
+                       help="realworld: the paper's 120 hardware-style scenes; procedural: the development suite of "
+                            "held-out procedural instances (a closed and an open cell per category)")
+    suite.add_argument("--out", help="default: scenarios/realworld, scenarios/procedural_<split>")
     suite.add_argument("--seed", type=int, default=0)
+    suite.add_argument("--split", default="val", choices=["val", "test"], help="procedural: whose instances")
     suite.set_defaults(func=cmd_make_suite)
     return parser
 
 
 def cmd_make_suite(args) -> int:
-    from aograsp_drake.scene_suite import write_realworld_suite
+    from aograsp_drake.scene_suite import write_procedural_suite, write_realworld_suite
 
-    paths = write_realworld_suite(Path(args.out), seed=args.seed)
-    print(f"wrote {len(paths)} scenes and suite.csv to {args.out}")
+    if args.suite == "realworld":
+        out = args.out or "scenarios/realworld"
+        paths = write_realworld_suite(Path(out), seed=args.seed)
+    else:
+        out = args.out or f"scenarios/procedural_{args.split}"
+        paths = write_procedural_suite(Path(out), seed=args.seed, split=args.split)
+    print(f"wrote {len(paths)} scenes and suite.csv to {out}")
     return 0
 
 

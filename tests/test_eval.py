@@ -9,6 +9,7 @@ import pytest
 from aograsp_drake.eval.policies import PolicyError, parse_policies
 from aograsp_drake.eval.report import build_report, tally
 from aograsp_drake.eval.stats import rate_cell, wilson_interval
+from conftest import REPO_ROOT
 
 
 def test_wilson_interval_matches_hand_computed_values():
@@ -143,6 +144,20 @@ def test_realworld_evaluation_runs_suite_scenes_with_the_arm(tmp_path):
     assert all(e["scene"] == "closed_cylindrical_0" and e["outcome"] for e in episodes)
     totals = {r["policy"]: int(r["n"]) for r in _rows(out / "tables.csv") if r["table"] == "table_iii" and r["group"] == "all"}
     assert totals == {"rigid": 1, "random": 1}
+
+
+def test_another_arm_suite_runs_without_the_papers_table(tmp_path, capsys):
+    from aograsp_drake.eval.__main__ import main
+
+    out = tmp_path / "dev"
+    assert main(["realworld", "--suite", str(REPO_ROOT / "scenarios" / "procedural_val"), "--policies", "rigid",
+                 "--max-jobs", "1", "--replays", "0", "--out", str(out), "--workers", "0", "--no-progress"]) == 0
+    episodes = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
+    assert [(e["scene"], e["cell"]) for e in episodes] == [("closed_box_0", "category=Box")]
+    report = (out / "report.md").read_text()
+    assert report.startswith("# Arm suite procedural_val: rigid") and "paper" not in report.split("## Outcomes")[0]
+    assert main(["realworld", "--suite", str(tmp_path / "nowhere"), "--out", str(out)]) == 2
+    assert "suite.csv not found" in capsys.readouterr().err
 
 
 def test_replays_pick_the_first_successes_and_failures_of_each_policy(tmp_path):

@@ -10,12 +10,15 @@ from pydrake.math import RigidTransform
 
 from aograsp_drake.objects import resolve_object
 from aograsp_drake.scenario import load_scenario
-from aograsp_drake.scene_suite import write_realworld_suite
+from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, split_of_seed
+from aograsp_drake.scene_suite import write_procedural_suite, write_realworld_suite
 from aograsp_drake.scenes import render_images
 from conftest import REPO_ROOT
 
 SUITE_DIR = REPO_ROOT / "scenarios" / "realworld"
 SCENES = sorted(SUITE_DIR.glob("*.yaml"))
+DEV_DIR = REPO_ROOT / "scenarios" / "procedural_val"
+DEV_SCENES = sorted(DEV_DIR.glob("*.yaml"))
 
 
 def test_suite_has_the_papers_proportions():
@@ -34,7 +37,21 @@ def test_committed_suite_is_what_the_generator_writes(tmp_path):
         assert (tmp_path / path.name).read_text() == path.read_text(), f"{path.name} is stale: rerun make-suite"
 
 
-@pytest.mark.parametrize("path", SCENES, ids=lambda p: p.stem)
+def test_development_suite_holds_held_out_instances_of_every_train_category(tmp_path):
+    with open(DEV_DIR / "suite.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == len(DEV_SCENES) == 40
+    cells = Counter((row["state"], row["cell"]) for row in rows)
+    assert set(cells.values()) == {4}
+    assert {cell for _, cell in cells} == {f"category={c}" for c in SPLIT_CATEGORIES["val"]}
+    # Instances nothing trains on: the val split's seeds.
+    assert {split_of_seed(int(row["object"].split(":")[1])) for row in rows} == {"val"}
+    write_procedural_suite(tmp_path, seed=0)
+    for path in DEV_SCENES:
+        assert (tmp_path / path.name).read_text() == path.read_text(), f"{path.name} is stale: rerun make-suite"
+
+
+@pytest.mark.parametrize("path", SCENES + DEV_SCENES, ids=lambda p: f"{p.parent.name}/{p.stem}")
 def test_scene_renders_its_object_inside_the_frame(path):
     scenario = load_scenario(path)
     camera = scenario.cameras["camera0"]

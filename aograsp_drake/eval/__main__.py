@@ -18,6 +18,7 @@ import sys
 from pathlib import Path
 
 from aograsp_drake.atomic_io import atomic_write_bytes
+from aograsp_drake.eval.realworld import SUITE_DIR
 from aograsp_drake.parallel import BACKENDS
 
 QUICK_SIM = dict(states_per_category=1, clouds_per_state=2)
@@ -43,7 +44,10 @@ def _parser() -> argparse.ArgumentParser:
                         "2 clouds each (sim); 1 scene per cell (realworld)")
     parser.add_argument("--clouds-per-state", type=int, help="sim: evenly spaced clouds per object state (default: all)")
     parser.add_argument("--states-per-category", type=int, help="sim: states per split, category and closed/open")
-    parser.add_argument("--scenes-per-cell", type=int, help="realworld: first scenes of each cell (default: all 8)")
+    parser.add_argument("--scenes-per-cell", type=int, help="realworld: first scenes of each cell (default: all)")
+    parser.add_argument("--suite", type=Path, default=SUITE_DIR,
+                        help="realworld: a directory of scene YAMLs with its suite.csv (default: the real-world-style "
+                             "suite; scenarios/procedural_val is the development suite)")
     parser.add_argument("--max-jobs", type=int, help="run only the first N planned jobs (smoke tests)")
     parser.add_argument("--replays", type=int, default=2,
                         help="realworld: HTML replays of this many successes and failures per policy")
@@ -94,7 +98,7 @@ def main(argv=None) -> int:
             function = run_sim_job
         else:
             per_cell = args.scenes_per_cell or (QUICK_REALWORLD_SCENES_PER_CELL if args.quick else None)
-            jobs = plan_realworld_jobs(specs, scenes_per_cell=per_cell, seed=args.seed)
+            jobs = plan_realworld_jobs(specs, suite_dir=args.suite, scenes_per_cell=per_cell, seed=args.seed)
             function = run_realworld_job
     except (PolicyError, SimEvalError, RealWorldEvalError) as e:
         print(f"error: {e}", file=sys.stderr)
@@ -109,9 +113,13 @@ def main(argv=None) -> int:
     replays = {}
     if args.protocol == "realworld" and args.replays > 0:
         replays = _write_replays(jobs, records, out, args.replays, write_replay)
-    title = "Simulation protocol" if args.protocol == "sim" else "Real-world-style suite"
+    paper_suite = args.protocol == "realworld" and args.suite.resolve() == SUITE_DIR.resolve()
+    if args.protocol == "sim":
+        title = "Simulation protocol"
+    else:
+        title = "Real-world-style suite" if paper_suite else f"Arm suite {args.suite.name}"
     markdown, table_csv = build_report(args.protocol, records, f"{title}: {', '.join(s.label for s in specs)}",
-                                       _command_line(argv), replays)
+                                       _command_line(argv), replays, paper_suite=paper_suite or args.protocol == "sim")
     atomic_write_bytes(out / "report.md", markdown.encode())
     atomic_write_bytes(out / "tables.csv", table_csv.encode())
     atomic_write_bytes(out / "episodes.jsonl", "".join(json.dumps(r, sort_keys=True) + "\n" for r in records).encode())

@@ -115,8 +115,9 @@ def _csv_rows(counts: dict, table: str) -> list[list]:
 
 
 def build_report(protocol: str, records: list[dict], title: str, command: str = "",
-                 replays: dict[str, str] | None = None) -> tuple[str, str]:
-    """(markdown, csv) of a protocol's records."""
+                 replays: dict[str, str] | None = None, paper_suite: bool = True) -> tuple[str, str]:
+    """(markdown, csv) of a protocol's records. `paper_suite`: realworld records come from the
+    paper-shaped suite, so the paper's Table III goes beside them (not for another suite)."""
     policies = _policies(records)
     out = [f"# {title}", ""]
     if command:
@@ -138,16 +139,18 @@ def build_report(protocol: str, records: list[dict], title: str, command: str = 
         csv_rows = _csv_rows(counts, "table_ii") + _csv_rows(per_category, "per_category")
     elif protocol == "realworld":
         counts = tally(records, _realworld_groups)
-        out += ["## Success, real-world-style suite (cf. the paper's Table III)", "",
+        out += ["## Success, real-world-style suite (cf. the paper's Table III)" if paper_suite else "## Success", "",
                 markdown_table(["policy", *REALWORLD_COLUMNS], _rate_rows(counts, policies, REALWORLD_COLUMNS)), ""]
         out += _ratio_lines(counts, policies, REALWORLD_COLUMNS) + [""]
         cells = sorted({g for _, g in counts if ": " in g})
-        out += ["## Per cell (closed: by handle or object; open: by hinge axis or object)", "",
+        out += ["## Per cell (closed: by handle or object; open: by hinge axis or object)" if paper_suite
+                else "## Per cell", "",
                 markdown_table(["cell", *policies],
                                 [[g] + [rate_cell(*counts.get((p, g), (0, 0))) for p in policies] for g in cells]), ""]
-        paper_columns = list(REALWORLD_COLUMNS) + [c for c in PAPER_REALWORLD["AO-Grasp"] if "=" in c]
-        out += ["## The paper's numbers (a real Franka, ZED2 depth, SAM masks, 120 scenes: not this benchmark)", "",
-                _paper_table(PAPER_REALWORLD, paper_columns), ""]
+        if paper_suite:
+            paper_columns = list(REALWORLD_COLUMNS) + [c for c in PAPER_REALWORLD["AO-Grasp"] if "=" in c]
+            out += ["## The paper's numbers (a real Franka, ZED2 depth, SAM masks, 120 scenes: not this benchmark)", "",
+                    _paper_table(PAPER_REALWORLD, paper_columns), ""]
         csv_rows = _csv_rows(counts, "table_iii")
     else:
         raise ValueError(f"unknown protocol {protocol!r}")

@@ -1,0 +1,18 @@
+# Procedural development suite scene open_microwave_0: open state, cell category=Microwave.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 1056188273
+object:
+  name: Microwave:100000
+  pose:
+    translation: [0, 0, 0.35]
+  joint_positions:
+    door_0_hinge: 1.51653
+robot:
+  base_pose:
+    translation: [0.974, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.33826, 0.10313, 0.76082]
+      rotation: !Rpy { deg: [-102.884, 0, 97.2571] }

@@ -1,0 +1,18 @@
+# Procedural development suite scene open_safe_0: open state, cell category=Safe.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 79354822
+object:
+  name: Safe:100000
+  pose:
+    translation: [0, 0, 0.35]
+  joint_positions:
+    door_0_hinge: 0.666255
+robot:
+  base_pose:
+    translation: [0.9291, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [0.99867, 0.41296, 0.85579]
+      rotation: !Rpy { deg: [-109.438, 0, 114.318] }

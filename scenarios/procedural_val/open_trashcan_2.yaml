@@ -1,0 +1,18 @@
+# Procedural development suite scene open_trashcan_2: open state, cell category=TrashCan.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 1679665483
+object:
+  name: TrashCan:100000
+  pose:
+    translation: [0, 0, 0.35]
+  joint_positions:
+    lid_0_hinge: 1.41535
+robot:
+  base_pose:
+    translation: [0.9197, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.49646, 0.19726, 1.27559]
+      rotation: !Rpy { deg: [-105.783, 0, 97.3681] }
