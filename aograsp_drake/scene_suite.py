@@ -12,7 +12,7 @@ The procedural development suite (`make-suite procedural`) places held-out proce
 instances (the `val` split by default: train categories, instance seeds nothing trains on) in
 the same arm set-up, one closed and one open cell per category. Arm-side choices (proposal
 ranking, direction of motion, planner settings) are made on it, so that the real-world-style
-suite stays a test set.
+suite stays a test set. Tall objects stand lower (`MAX_TOP_HEIGHT`), so the arm can reach them.
 """
 
 import dataclasses as dc
@@ -33,6 +33,10 @@ PROCEDURAL_SCENES_PER_CELL = 4
 PROCEDURAL_INSTANCES_PER_CATEGORY = 2
 TABLE_HEIGHT = 0.35  # m: the objects stand on a support block, as on a table.
 ROBOT_STANDOFF = 0.70  # m from the object's front face to the robot's base.
+# Procedural objects stand on a support no higher than TABLE_HEIGHT that keeps their top at most
+# this high: a Panda on the floor 0.7 m in front reaches no handle much above it (a dishwasher
+# stands on the floor, a microwave on the table).
+MAX_TOP_HEIGHT = 0.85
 
 
 @dc.dataclass
@@ -81,7 +85,16 @@ def _rpy_deg(R: np.ndarray) -> tuple:
     return tuple(round(math.degrees(a), 4) + 0.0 for a in (roll, pitch, yaw))  # + 0.0: no "-0"
 
 
-def _scene_specs(cells, scenes_per_cell: int, seed: int) -> list[SceneSpec]:
+def _table_height(metadata: dict) -> float:
+    return TABLE_HEIGHT
+
+
+def _reachable_support_height(metadata: dict) -> float:
+    top = float(metadata["bbox"]["max"][2])
+    return round(min(max(MAX_TOP_HEIGHT - top, 0.0), TABLE_HEIGHT), 3)
+
+
+def _scene_specs(cells, scenes_per_cell: int, seed: int, support_height=_table_height) -> list[SceneSpec]:
     rng = np.random.default_rng(seed)
     specs = []
     for state, cell, names in cells:
@@ -90,7 +103,7 @@ def _scene_specs(cells, scenes_per_cell: int, seed: int) -> list[SceneSpec]:
             metadata = resolve_object(object_name).metadata
             joints = sample_open_joint_state(metadata, rng) if state == "open" else {}
             X_OC = sample_camera_pose(rng, posed_bbox(metadata, joints))
-            p_WO = np.array([0.0, 0.0, TABLE_HEIGHT])
+            p_WO = np.array([0.0, 0.0, support_height(metadata)])
             front = float(metadata["bbox"]["max"][0])
             specs.append(
                 SceneSpec(
@@ -115,7 +128,8 @@ def realworld_scene_specs(seed: int = 0) -> list[SceneSpec]:
 
 def procedural_scene_specs(seed: int = 0, split: str = "val", scenes_per_cell: int = PROCEDURAL_SCENES_PER_CELL,
                            instances_per_category: int = PROCEDURAL_INSTANCES_PER_CATEGORY) -> list[SceneSpec]:
-    return _scene_specs(_procedural_cells(split, instances_per_category), scenes_per_cell, seed)
+    return _scene_specs(_procedural_cells(split, instances_per_category), scenes_per_cell, seed,
+                        support_height=_reachable_support_height)
 
 
 def _vec(values) -> str:

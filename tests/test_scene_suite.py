@@ -11,7 +11,7 @@ from pydrake.math import RigidTransform
 from aograsp_drake.objects import resolve_object
 from aograsp_drake.scenario import load_scenario
 from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, split_of_seed
-from aograsp_drake.scene_suite import write_procedural_suite, write_realworld_suite
+from aograsp_drake.scene_suite import MAX_TOP_HEIGHT, TABLE_HEIGHT, write_procedural_suite, write_realworld_suite
 from aograsp_drake.scenes import render_images
 from conftest import REPO_ROOT
 
@@ -46,6 +46,12 @@ def test_development_suite_holds_held_out_instances_of_every_train_category(tmp_
     assert {cell for _, cell in cells} == {f"category={c}" for c in SPLIT_CATEGORIES["val"]}
     # Instances nothing trains on: the val split's seeds.
     assert {split_of_seed(int(row["object"].split(":")[1])) for row in rows} == {"val"}
+    # Within the arm's reach: tall objects stand lower (a dishwasher on the floor).
+    for path in DEV_SCENES:
+        scenario = load_scenario(path)
+        height = scenario.object.pose.GetDeterministicValue().translation()[2]
+        top = height + resolve_object(scenario.object.name).metadata["bbox"]["max"][2]
+        assert 0.0 <= height <= TABLE_HEIGHT and (top <= MAX_TOP_HEIGHT + 1e-3 or height == 0.0), path.name
     write_procedural_suite(tmp_path, seed=0)
     for path in DEV_SCENES:
         assert (tmp_path / path.name).read_text() == path.read_text(), f"{path.name} is stale: rerun make-suite"

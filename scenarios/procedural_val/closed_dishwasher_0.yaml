@@ -4,7 +4,7 @@ random_seed: 47463575
 object:
   name: Dishwasher:100000
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0]
 robot:
   base_pose:
     translation: [1.0768, 0, 0]
@@ -12,5 +12,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.52372, 0.77673, 1.1305]
+      translation: [1.52372, 0.77673, 0.7805]
       rotation: !Rpy { deg: [-101.757, 0, 117.559] }

@@ -4,7 +4,7 @@ random_seed: 1162779116
 object:
   name: Dishwasher:100001
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0]
 robot:
   base_pose:
     translation: [1.1113, 0, 0]
@@ -12,5 +12,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.58905, -0.68549, 1.20267]
+      translation: [1.58905, -0.68549, 0.85267]
       rotation: !Rpy { deg: [-104.227, 0, 65.9654] }

@@ -4,7 +4,7 @@ random_seed: 552547096
 object:
   name: Dishwasher:100000
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0]
 robot:
   base_pose:
     translation: [1.0768, 0, 0]
@@ -12,5 +12,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.22724, -1.19547, 1.28776]
+      translation: [1.22724, -1.19547, 0.93776]
       rotation: !Rpy { deg: [-106.706, 0, 44.914] }

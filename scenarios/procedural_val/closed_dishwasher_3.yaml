@@ -4,7 +4,7 @@ random_seed: 1321529464
 object:
   name: Dishwasher:100001
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0]
 robot:
   base_pose:
     translation: [1.1113, 0, 0]
@@ -12,5 +12,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.61162, -0.38769, 1.36003]
+      translation: [1.61162, -0.38769, 1.01003]
       rotation: !Rpy { deg: [-109.972, 0, 76.0413] }

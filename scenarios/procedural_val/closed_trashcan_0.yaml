@@ -4,7 +4,7 @@ random_seed: 1647140548
 object:
   name: TrashCan:100000
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0.253]
 robot:
   base_pose:
     translation: [0.9197, 0, 0]
@@ -12,5 +12,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.05522, -0.11015, 0.99257]
+      translation: [1.05522, -0.11015, 0.89557]
       rotation: !Rpy { deg: [-107.963, 0, 84.0407] }

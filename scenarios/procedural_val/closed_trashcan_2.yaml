@@ -4,7 +4,7 @@ random_seed: 1912112503
 object:
   name: TrashCan:100000
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0.253]
 robot:
   base_pose:
     translation: [0.9197, 0, 0]
@@ -12,5 +12,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.28344, 0.218, 0.94884]
+      translation: [1.28344, 0.218, 0.85184]
       rotation: !Rpy { deg: [-102.987, 0, 99.6399] }

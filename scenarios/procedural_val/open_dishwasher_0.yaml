@@ -4,7 +4,7 @@ random_seed: 196017830
 object:
   name: Dishwasher:100000
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0]
   joint_positions:
     door_0_hinge: 1.02558
 robot:
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.34125, -1.58548, 1.36872]
+      translation: [1.34125, -1.58548, 1.01872]
       rotation: !Rpy { deg: [-107.192, 0, 33.4038] }

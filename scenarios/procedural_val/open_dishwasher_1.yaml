@@ -4,7 +4,7 @@ random_seed: 1627687383
 object:
   name: Dishwasher:100001
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0]
   joint_positions:
     door_0_hinge: 1.44435
 robot:
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.62882, -1.60096, 1.44962]
+      translation: [1.62882, -1.60096, 1.09962]
       rotation: !Rpy { deg: [-108.413, 0, 37.9299] }

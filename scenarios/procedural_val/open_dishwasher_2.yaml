@@ -4,7 +4,7 @@ random_seed: 585528511
 object:
   name: Dishwasher:100000
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0]
   joint_positions:
     door_0_hinge: 0.765367
 robot:
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.29445, 1.54409, 1.30235]
+      translation: [1.29445, 1.54409, 0.95235]
       rotation: !Rpy { deg: [-105.622, 0, 145.927] }

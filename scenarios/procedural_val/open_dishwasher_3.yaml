@@ -4,7 +4,7 @@ random_seed: 518994644
 object:
   name: Dishwasher:100001
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0]
   joint_positions:
     door_0_hinge: 0.4679
 robot:
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.54875, -1.33489, 1.20734]
+      translation: [1.54875, -1.33489, 0.85734]
       rotation: !Rpy { deg: [-102.883, 0, 44.9466] }

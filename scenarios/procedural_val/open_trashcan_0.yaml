@@ -4,7 +4,7 @@ random_seed: 1349431588
 object:
   name: TrashCan:100000
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0.253]
   joint_positions:
     lid_0_hinge: 1.07949
 robot:
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [0.86021, 1.26598, 1.36664]
+      translation: [0.86021, 1.26598, 1.26964]
       rotation: !Rpy { deg: [-109.257, 0, 145.01] }

@@ -4,7 +4,7 @@ random_seed: 1679665483
 object:
   name: TrashCan:100000
   pose:
-    translation: [0, 0, 0.35]
+    translation: [0, 0, 0.253]
   joint_positions:
     lid_0_hinge: 1.41535
 robot:
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.49646, 0.19726, 1.27559]
+      translation: [1.49646, 0.19726, 1.17859]
       rotation: !Rpy { deg: [-105.783, 0, 97.3681] }
