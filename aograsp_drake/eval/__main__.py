@@ -113,13 +113,13 @@ def main(argv=None) -> int:
     replays = {}
     if args.protocol == "realworld" and args.replays > 0:
         replays = _write_replays(jobs, records, out, args.replays, write_replay)
-    paper_suite = args.protocol == "realworld" and args.suite.resolve() == SUITE_DIR.resolve()
+    paper_suite = args.suite.resolve() == SUITE_DIR.resolve()
     if args.protocol == "sim":
         title = "Simulation protocol"
     else:
         title = "Real-world-style suite" if paper_suite else f"Arm suite {args.suite.name}"
     markdown, table_csv = build_report(args.protocol, records, f"{title}: {', '.join(s.label for s in specs)}",
-                                       _command_line(argv), replays, paper_suite=paper_suite or args.protocol == "sim")
+                                       _command_line(argv), replays, paper_suite=paper_suite)
     atomic_write_bytes(out / "report.md", markdown.encode())
     atomic_write_bytes(out / "tables.csv", table_csv.encode())
     atomic_write_bytes(out / "episodes.jsonl", "".join(json.dumps(r, sort_keys=True) + "\n" for r in records).encode())
