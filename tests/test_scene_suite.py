@@ -31,13 +31,16 @@ def test_suite_has_the_papers_proportions():
     assert len(cells) == 15
 
 
-def test_committed_suite_is_what_the_generator_writes(tmp_path):
-    write_realworld_suite(tmp_path, seed=0)
-    for path in SCENES:
+@pytest.mark.parametrize("write_suite, scenes", [(write_realworld_suite, SCENES), (write_procedural_suite, DEV_SCENES)],
+                         ids=["realworld", "procedural_val"])
+def test_committed_suite_is_what_the_generator_writes(tmp_path, write_suite, scenes):
+    assert scenes
+    write_suite(tmp_path, seed=0)
+    for path in scenes:
         assert (tmp_path / path.name).read_text() == path.read_text(), f"{path.name} is stale: rerun make-suite"
 
 
-def test_development_suite_holds_held_out_instances_of_every_train_category(tmp_path):
+def test_development_suite_holds_held_out_instances_of_every_train_category():
     with open(DEV_DIR / "suite.csv") as f:
         rows = list(csv.DictReader(f))
     assert len(rows) == len(DEV_SCENES) == 40
@@ -52,9 +55,6 @@ def test_development_suite_holds_held_out_instances_of_every_train_category(tmp_
         height = scenario.object.pose.GetDeterministicValue().translation()[2]
         top = height + resolve_object(scenario.object.name).metadata["bbox"]["max"][2]
         assert 0.0 <= height <= TABLE_HEIGHT and (top <= MAX_TOP_HEIGHT + 1e-3 or height == 0.0), path.name
-    write_procedural_suite(tmp_path, seed=0)
-    for path in DEV_SCENES:
-        assert (tmp_path / path.name).read_text() == path.read_text(), f"{path.name} is stale: rerun make-suite"
 
 
 @pytest.mark.parametrize("path", SCENES + DEV_SCENES, ids=lambda p: f"{p.parent.name}/{p.stem}")
