@@ -25,7 +25,9 @@ class EnvironmentCollisionChecker:
     def __init__(self, scenario: Scenario, object_model: ObjectModel | None):
         builder = DiagramBuilder()
         plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(time_step=0.0), builder)
-        ProcessModelDirectives(ModelDirectives(directives=robot_directives(scenario.robot)), plant, make_parser(plant))
+        ProcessModelDirectives(
+            ModelDirectives(directives=robot_directives(scenario.robot)), plant, make_parser(plant)
+        )
         add_floor(plant)
         if object_model is not None:
             add_object_support(plant, scenario.object.pose.GetDeterministicValue(), object_model.metadata)

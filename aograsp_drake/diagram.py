@@ -6,10 +6,10 @@ Without an object the arm just holds its posture (a station smoke test).
 """
 
 import numpy as np
+from pydrake.common.value import AbstractValue
 from pydrake.geometry import Meshcat
 from pydrake.systems.controllers import InverseDynamicsController
 from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.common.value import AbstractValue
 from pydrake.systems.primitives import ConstantValueSource, ConstantVectorSource
 
 from aograsp_drake.collision_check import EnvironmentCollisionChecker
@@ -50,8 +50,14 @@ def MakeHoldController(scenario: Scenario, builder: DiagramBuilder, station) -> 
 def object_parts(plant) -> list[PartInfo]:
     """The object's movable parts (1-DoF joints) with their body and joint indices in `plant`."""
     instance = plant.GetModelInstanceByName(OBJECT)
-    joints = sorted((plant.get_joint(j) for j in plant.GetJointIndices(instance) if plant.get_joint(j).num_positions() == 1),
-                    key=lambda joint: joint.position_start())
+    joints = sorted(
+        (
+            plant.get_joint(j)
+            for j in plant.GetJointIndices(instance)
+            if plant.get_joint(j).num_positions() == 1
+        ),
+        key=lambda joint: joint.position_start(),
+    )
     first = joints[0].position_start() if joints else 0
     return [
         PartInfo(
@@ -93,11 +99,22 @@ def _AddPerception(builder: DiagramBuilder, scenario: Scenario, station, meshcat
         )
     )
     extractor.set_name("segmented_cloud_extractor")
-    builder.Connect(station.GetOutputPort(f"{camera_name}.depth_image"), extractor.GetInputPort("depth_image"))
-    builder.Connect(station.GetOutputPort(f"{camera_name}.label_image"), extractor.GetInputPort("label_image"))
-    builder.Connect(station.GetOutputPort(f"{camera_name}.body_pose_in_world"), extractor.GetInputPort("camera_pose"))
+    builder.Connect(
+        station.GetOutputPort(f"{camera_name}.depth_image"), extractor.GetInputPort("depth_image")
+    )
+    builder.Connect(
+        station.GetOutputPort(f"{camera_name}.label_image"), extractor.GetInputPort("label_image")
+    )
+    builder.Connect(
+        station.GetOutputPort(f"{camera_name}.body_pose_in_world"), extractor.GetInputPort("camera_pose")
+    )
     proposer = builder.AddSystem(
-        GraspProposer(MakePolicyScorer(scenario), top_k=scenario.policy.top_k, seed=scenario.random_seed, meshcat=meshcat)
+        GraspProposer(
+            MakePolicyScorer(scenario),
+            top_k=scenario.policy.top_k,
+            seed=scenario.random_seed,
+            meshcat=meshcat,
+        )
     )
     proposer.set_name("aograsp")
     builder.Connect(extractor.GetOutputPort("point_cloud_C"), proposer.GetInputPort("point_cloud_C"))

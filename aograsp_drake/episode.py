@@ -15,7 +15,10 @@ from aograsp_drake.station import OBJECT, PANDA, resolve_scenario_object
 
 
 def run_episode(
-    scenario: Scenario, meshcat: Meshcat | None = None, record: bool = False, fixed_proposals: list | None = None
+    scenario: Scenario,
+    meshcat: Meshcat | None = None,
+    record: bool = False,
+    fixed_proposals: list | None = None,
 ) -> dict:
     """Simulates up to `scenario.simulation_duration` seconds (the planner ends the episode
     when it is done) and returns the summary fields. `fixed_proposals`: see MakeEpisodeDiagram."""
@@ -24,7 +27,9 @@ def run_episode(
         object_model = resolve_scenario_object(scenario)
     except (KeyError, ValueError, FileNotFoundError) as e:
         raise ScenarioError(f"object: {e}") from None
-    diagram = MakeEpisodeDiagram(scenario, meshcat=meshcat, object_model=object_model, fixed_proposals=fixed_proposals)
+    diagram = MakeEpisodeDiagram(
+        scenario, meshcat=meshcat, object_model=object_model, fixed_proposals=fixed_proposals
+    )
     simulator = Simulator(diagram)
     ApplySimulatorConfig(scenario.simulator_config, simulator)
     context = simulator.get_mutable_context()

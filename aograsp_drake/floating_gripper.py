@@ -63,7 +63,14 @@ from aograsp_drake import gripper_model
 from aograsp_drake.gripper_geometry import FLANGE_TO_TCP, MAX_OPENING, PAD_SIZE
 from aograsp_drake.gripper_geometry import MASS as GRIPPER_MASS
 from aograsp_drake.scenario import TaskConfig
-from aograsp_drake.station import GRIPPER, OBJECT, ObjectModel, configure_gripper, make_parser, object_directives
+from aograsp_drake.station import (
+    GRIPPER,
+    OBJECT,
+    ObjectModel,
+    configure_gripper,
+    make_parser,
+    object_directives,
+)
 from aograsp_drake.systems.gripper_driver import desired_finger_travel
 
 SUCCESS = "success"
@@ -219,19 +226,33 @@ class FloatingGripperLab:
             plant.GetJointByName(name, self._object).set_default_positions([q])
 
         # The pads meet when closed on nothing, and FCL throws on exactly face-to-face boxes.
-        gripper_ids = [gid for body in self._bodies(plant, self._gripper) for gid in plant.GetCollisionGeometriesForBody(body)]
-        scene_graph.collision_filter_manager().Apply(CollisionFilterDeclaration().ExcludeWithin(GeometrySet(gripper_ids)))
+        gripper_ids = [
+            gid
+            for body in self._bodies(plant, self._gripper)
+            for gid in plant.GetCollisionGeometriesForBody(body)
+        ]
+        scene_graph.collision_filter_manager().Apply(
+            CollisionFilterDeclaration().ExcludeWithin(GeometrySet(gripper_ids))
+        )
 
         # The plant's desired-state rows follow the gripper instance's actuators in index order.
         actuators = [plant.get_joint_actuator(i) for i in plant.GetJointActuatorIndices(self._gripper)]
         self._num_rows = len(actuators)
-        self._finger_row = next(k for k, a in enumerate(actuators) if a.name() == gripper_model.FINGER_ACTUATOR)
-        self._chain_rows = [next(k for k, a in enumerate(actuators) if a.joint().name() == n) for n, _, _ in _CHAIN]
+        self._finger_row = next(
+            k for k, a in enumerate(actuators) if a.name() == gripper_model.FINGER_ACTUATOR
+        )
+        self._chain_rows = [
+            next(k for k, a in enumerate(actuators) if a.joint().name() == n) for n, _, _ in _CHAIN
+        ]
         self._trajectory_source = builder.AddSystem(
-            TrajectorySource(self._hold_trajectory(), output_derivative_order=1, zero_derivatives_beyond_limits=True)
+            TrajectorySource(
+                self._hold_trajectory(), output_derivative_order=1, zero_derivatives_beyond_limits=True
+            )
         )
         self._trajectory_source.set_name("gripper_targets")
-        builder.Connect(self._trajectory_source.get_output_port(), plant.get_desired_state_input_port(self._gripper))
+        builder.Connect(
+            self._trajectory_source.get_output_port(), plant.get_desired_state_input_port(self._gripper)
+        )
         self.diagram = builder.Build()
         self.diagram.set_name("floating_gripper_lab")
         self.plant, self.scene_graph = plant, scene_graph
@@ -268,7 +289,9 @@ class FloatingGripperLab:
         self._sweep_travels = [*np.arange(step, gripper_model.MAX_TRAVEL, step), gripper_model.MAX_TRAVEL]
         self._tcp_frame = plant.GetFrameByName(gripper_model.TCP_LINK, self._gripper)
         self._link_of_geometry = {
-            gid: body.name() for body in self._bodies(plant, self._object) for gid in plant.GetCollisionGeometriesForBody(body)
+            gid: body.name()
+            for body in self._bodies(plant, self._object)
+            for gid in plant.GetCollisionGeometriesForBody(body)
         }
         self._parts = self._movable_parts()
 
@@ -286,7 +309,9 @@ class FloatingGripperLab:
         actuator = plant.GetJointActuatorByName(gripper_model.FINGER_ACTUATOR, self._gripper)
         self._close_target = desired_finger_travel(0.0)
         self._finger_kp = actuator.get_controller_gains().p
-        self._finger_kd = self._finger_kp * (self._close_target - gripper_model.MAX_TRAVEL / 2) / self.config.close_speed
+        self._finger_kd = (
+            self._finger_kp * (self._close_target - gripper_model.MAX_TRAVEL / 2) / self.config.close_speed
+        )
         actuator.set_controller_gains(PdControllerGains(p=self._finger_kp, d=self._finger_kd))
         # One actuator drives both coupled fingers, so it also carries both joints' damping.
         self._finger_damping = 2.0 * actuator.joint().default_damping()
@@ -309,7 +334,10 @@ class FloatingGripperLab:
                 child = plant.AddRigidBody(f"{name}_link", self._gripper, link_inertia).body_frame()
             if kind == "prismatic":
                 joint = plant.AddJoint(PrismaticJoint(name, parent, child, axis, -np.inf, np.inf, 0.0))
-                stiffness, damping = config.pull_stiffness, 2.0 * math.sqrt(config.pull_stiffness * GRIPPER_MASS)
+                stiffness, damping = (
+                    config.pull_stiffness,
+                    2.0 * math.sqrt(config.pull_stiffness * GRIPPER_MASS),
+                )
             else:
                 joint = plant.AddJoint(RevoluteJoint(name, parent, child, axis, 0.0))
                 stiffness = config.pull_rotational_stiffness
@@ -375,7 +403,9 @@ class FloatingGripperLab:
         if colliding:
             return TrialResult(COLLISION, False, message="the open gripper penetrates the object at spawn")
         if free_stroke is None:
-            return TrialResult(MISSED, False, message="nothing lies between the fingers (found before simulating)")
+            return TrialResult(
+                MISSED, False, message="nothing lies between the fingers (found before simulating)"
+            )
 
         tic = time.perf_counter()
         missed, held = self._close(free_stroke if self.config.skip_free_stroke else 0.0)
@@ -462,7 +492,9 @@ class FloatingGripperLab:
                 break
         touched = self._touched_links()
         if not touched:
-            return TrialResult(MISSED, False, message=f"no pad touches the object (pads {opening * 1e3:.1f} mm apart)"), None
+            return TrialResult(
+                MISSED, False, message=f"no pad touches the object (pads {opening * 1e3:.1f} mm apart)"
+            ), None
         # The movable part most pads touch; ties go to the metadata's order.
         held = [part for link, part in self._parts.items() if link in touched]
         return None, max(held, key=lambda part: touched[part.link]) if held else None
@@ -484,10 +516,14 @@ class FloatingGripperLab:
         """Drags the gripper along the held part's actuation direction and scores the trial."""
         config = self.config
         t0 = self._context.get_time()
-        times, X_WG_targets = self._pull_targets(part, self._tcp_frame.CalcPoseInWorld(self._plant_context), t0)
+        times, X_WG_targets = self._pull_targets(
+            part, self._tcp_frame.CalcPoseInWorld(self._plant_context), t0
+        )
         X_RW = self._X_WR.inverse()
         rows = [self._target_row(_chain_positions(X_RW @ X_WG)) for X_WG in X_WG_targets]
-        self._trajectory_source.UpdateTrajectory(PiecewisePolynomial.FirstOrderHold(times, np.column_stack(rows)))
+        self._trajectory_source.UpdateTrajectory(
+            PiecewisePolynomial.FirstOrderHold(times, np.column_stack(rows))
+        )
         p_WG_targets = np.array([X.translation() for X in X_WG_targets])
 
         # A fixed-part grasp succeeds only if its pull drags some movable part along.
@@ -503,16 +539,24 @@ class FloatingGripperLab:
             last_check = t >= t_end - 1e-9
             for candidate in candidates:
                 moved = self._joint_position(candidate) - q_start[candidate.link]
-                if candidate.link in touched and abs(moved) >= candidate.threshold and (config.stop_at_success or last_check):
+                if (
+                    candidate.link in touched
+                    and abs(moved) >= candidate.threshold
+                    and (config.stop_at_success or last_check)
+                ):
                     return TrialResult(SUCCESS, True, candidate.link, candidate.joint_name, moved)
             if part is None:
                 if not touched:
-                    return TrialResult(NOT_ACTUATED, False, message="only fixed parts were held; then contact was lost")
+                    return TrialResult(
+                        NOT_ACTUATED, False, message="only fixed parts were held; then contact was lost"
+                    )
                 why = "only fixed parts were held"
             else:
                 displacement = self._joint_position(part) - q_start[part.link]
                 if part.link not in touched:
-                    return TrialResult(SLIPPED, False, part.link, part.joint_name, displacement, message="contact lost")
+                    return TrialResult(
+                        SLIPPED, False, part.link, part.joint_name, displacement, message="contact lost"
+                    )
                 if abs(displacement) >= part.threshold:
                     continue  # Passed the threshold; the pull goes on to test the hold.
                 why = "the part does not follow"
@@ -542,14 +586,17 @@ class FloatingGripperLab:
         distances = config.pull_speed * (times - t0)
         if part is None:
             direction_W = -X_WG0.rotation().col(2)
-            return times, [RigidTransform(X_WG0.rotation(), X_WG0.translation() + direction_W * s) for s in distances]
+            return times, [
+                RigidTransform(X_WG0.rotation(), X_WG0.translation() + direction_W * s) for s in distances
+            ]
         joint = self.plant.GetJointByName(part.joint_name, self._object)
         X_WF = joint.frame_on_parent().CalcPoseInWorld(self._plant_context)
         remaining = joint.position_upper_limits()[0] - joint.GetOnePosition(self._plant_context)
         if isinstance(joint, PrismaticJoint):
             axis_W = X_WF.rotation() @ joint.translation_axis()
             return times, [
-                RigidTransform(X_WG0.rotation(), X_WG0.translation() + axis_W * min(s, remaining)) for s in distances
+                RigidTransform(X_WG0.rotation(), X_WG0.translation() + axis_W * min(s, remaining))
+                for s in distances
             ]
         axis_W = X_WF.rotation() @ joint.revolute_axis()
         p_WA = X_WF.translation()  # a point on the axis
@@ -579,7 +626,11 @@ def _as_rigid_transform(X) -> RigidTransform:
     if X.shape != (4, 4) or not np.all(np.isfinite(X)):
         raise ValueError(f"a grasp pose must be a finite 4x4 matrix, got shape {X.shape}")
     R = X[:3, :3]
-    if not np.allclose(R.T @ R, np.eye(3), atol=1e-6) or np.linalg.det(R) < 0 or not np.allclose(X[3], [0, 0, 0, 1]):
+    if (
+        not np.allclose(R.T @ R, np.eye(3), atol=1e-6)
+        or np.linalg.det(R) < 0
+        or not np.allclose(X[3], [0, 0, 0, 1])
+    ):
         raise ValueError("a grasp pose must be a rigid transform (orthonormal, right-handed rotation)")
     return RigidTransform(RotationMatrix(R), X[:3, 3])
 

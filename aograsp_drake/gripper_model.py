@@ -112,9 +112,7 @@ def _finger_joint(side: str, sign: float, mimic: bool) -> str:
         f'    <origin xyz="{_vec((0, sign * gg.MAX_OPENING / 2, gg.FLANGE_TO_TCP))}"/>\n'
         f'    <axis xyz="{_vec((0, -sign, 0))}"/>\n'
         f'    <limit lower="0" upper="{MAX_TRAVEL:.6g}" effort="{2 * gg.GRIP_FORCE_RANGE[1]:.6g}" velocity="0.15"/>\n'
-        '    <dynamics damping="0.5"/>\n'
-        + mimic_tag
-        + "  </joint>\n"
+        '    <dynamics damping="0.5"/>\n' + mimic_tag + "  </joint>\n"
     )
 
 
@@ -126,7 +124,9 @@ def make_urdf() -> str:
     base = (
         f'  <link name="{BASE_LINK}">\n'
         + _inertial(BASE_MASS, housing, (0, 0, housing_z))
-        + _box("coupling", coupling, (0, 0, coupling[2] / 2), (0.1, 0.1, 0.1, 1), BODY_FRICTION, BODY_STIFFNESS)
+        + _box(
+            "coupling", coupling, (0, 0, coupling[2] / 2), (0.1, 0.1, 0.1, 1), BODY_FRICTION, BODY_STIFFNESS
+        )
         + _box("housing", housing, (0, 0, housing_z), (0.2, 0.2, 0.22, 1), BODY_FRICTION, BODY_STIFFNESS)
         + "  </link>\n"
     )

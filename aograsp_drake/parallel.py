@@ -28,8 +28,13 @@ def single_threaded_numerics() -> None:
         os.environ.setdefault(variable, "1")
 
 
-def map_unordered(function: Callable, jobs: Iterable, workers: int = 2, backend: str = "local",
-                  ray_address: str | None = None) -> Iterator:
+def map_unordered(
+    function: Callable,
+    jobs: Iterable,
+    workers: int = 2,
+    backend: str = "local",
+    ray_address: str | None = None,
+) -> Iterator:
     """Yields function(job) for every job, as each finishes."""
     jobs = list(jobs)
     if backend not in BACKENDS:
@@ -59,8 +64,12 @@ def _map_ray(function: Callable, jobs: list, workers: int, address: str | None) 
     except ImportError:
         raise RuntimeError('the ray backend needs Ray: pip install -e ".[ray]"') from None
     if not ray.is_initialized():
-        ray.init(address=address, num_cpus=None if address else max(workers, 1), include_dashboard=False,
-                 log_to_driver=False)
+        ray.init(
+            address=address,
+            num_cpus=None if address else max(workers, 1),
+            include_dashboard=False,
+            log_to_driver=False,
+        )
     remote = ray.remote(num_cpus=1)(function)
     pending = [remote.remote(job) for job in jobs]
     while pending:

@@ -69,7 +69,9 @@ def predict(points_C: np.ndarray, scorer, top_k: int = 10) -> dict:
         "scores": network_scores[to_input].astype(np.float32),
         "proposal_X_CG": np.array([p.X_CG for p in proposals]).reshape(-1, 4, 4),
         "proposal_scores": np.array([p.score for p in proposals], dtype=np.float32),
-        "proposal_direction_of_motion_G": np.array([p.direction_of_motion_G for p in proposals]).reshape(-1, 3),
+        "proposal_direction_of_motion_G": np.array([p.direction_of_motion_G for p in proposals]).reshape(
+            -1, 3
+        ),
     }
 
 
@@ -100,7 +102,9 @@ def save_heatmap_png(points_C: np.ndarray, scores: np.ndarray, proposal_X_CG: np
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m aograsp_drake.predict", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m aograsp_drake.predict", description=__doc__.splitlines()[0]
+    )
     parser.add_argument("cloud", type=Path, help=".ply or .npy camera-frame cloud")
     parser.add_argument("--checkpoint", help="point-score checkpoint (default: the shipped weights)")
     parser.add_argument("--policy", default="aograsp", choices=["aograsp", "rigid", "random"])

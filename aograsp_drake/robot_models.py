@@ -75,9 +75,7 @@ def panda_arm_urdf() -> Path:
     for joint in robot.iter("joint"):
         for child in list(joint):
             # safety_controller and franka_ros' extra dynamics attributes are not Drake's.
-            if child.tag == "safety_controller":
-                joint.remove(child)
-            elif child.tag == "dynamics":
+            if child.tag == "safety_controller" or child.tag == "dynamics":
                 joint.remove(child)
     for joint_name in PANDA_ARM_JOINTS:
         _add_transmission(robot, joint_name)
@@ -97,9 +95,12 @@ def _add_transmission(robot: ET.Element, joint_name: str) -> None:
 
 def _remove_hand(robot: ET.Element) -> None:
     for element in list(robot):
-        if element.tag == "link" and element.get("name") in _HAND_LINKS:
-            robot.remove(element)
-        elif element.tag == "joint" and element.find("child").get("link") in _HAND_LINKS:
+        if (
+            element.tag == "link"
+            and element.get("name") in _HAND_LINKS
+            or element.tag == "joint"
+            and element.find("child").get("link") in _HAND_LINKS
+        ):
             robot.remove(element)
 
 

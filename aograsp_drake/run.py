@@ -18,7 +18,9 @@ from aograsp_drake.scenario import ScenarioError, load_scenario
 def _parse_args(argv):
     parser = argparse.ArgumentParser(prog="python -m aograsp_drake.run", description=__doc__.splitlines()[0])
     parser.add_argument("scenario", type=Path, help="scenario YAML file")
-    parser.add_argument("--meshcat", action="store_true", help="show the run live in Meshcat and keep serving")
+    parser.add_argument(
+        "--meshcat", action="store_true", help="show the run live in Meshcat and keep serving"
+    )
     parser.add_argument("--html", type=Path, help="write a self-contained Meshcat HTML replay here")
     parser.add_argument(
         "--set",
@@ -30,7 +32,9 @@ def _parse_args(argv):
     )
     parser.add_argument("--duration", type=float, help="override simulation_duration (s)")
     parser.add_argument("--policy", choices=["aograsp", "rigid", "random"], help="override policy.name")
-    parser.add_argument("--checkpoint", help="override policy.checkpoint (an AO-Grasp point-score checkpoint)")
+    parser.add_argument(
+        "--checkpoint", help="override policy.checkpoint (an AO-Grasp point-score checkpoint)"
+    )
     return parser.parse_args(argv)
 
 

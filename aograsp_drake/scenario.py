@@ -12,11 +12,11 @@ import math
 import typing
 from pathlib import Path
 
-import yaml
 import numpy as np
+import yaml
 from pydrake.common.schema import Transform
-from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
+from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.multibody.plant import MultibodyPlantConfig
 from pydrake.systems.analysis import SimulatorConfig
 from pydrake.systems.sensors import CameraConfig
@@ -138,7 +138,9 @@ def _default_plant_config() -> MultibodyPlantConfig:
     # instead of creeping as under SAP's linear model; it supports couplers and PD actuators.
     # 2 ms: the hand-placed grasps of tests/test_episode_end_to_end.py succeed at 1 and 2 ms, and
     # 2 ms halves the physics (benchmarks/episode_speed.py).
-    return MultibodyPlantConfig(time_step=0.002, discrete_contact_approximation="similar", contact_model="point")
+    return MultibodyPlantConfig(
+        time_step=0.002, discrete_contact_approximation="similar", contact_model="point"
+    )
 
 
 def _default_visualization() -> VisualizationConfig:
@@ -338,7 +340,9 @@ def _check_values(scenario: Scenario, filename: Path) -> None:
     if not scenario.simulation_duration > 0 or math.isinf(scenario.simulation_duration):
         problems.append(f"simulation_duration: must be a positive number, got {scenario.simulation_duration}")
     if len(scenario.robot.initial_positions) != 7:
-        problems.append(f"robot.initial_positions: the Panda has 7 joints, got {len(scenario.robot.initial_positions)} values")
+        problems.append(
+            f"robot.initial_positions: the Panda has 7 joints, got {len(scenario.robot.initial_positions)} values"
+        )
     if not 0.0 <= scenario.robot.initial_gripper_opening <= 0.085:
         problems.append("robot.initial_gripper_opening: must be within [0, 0.085] m")
     if not 5.0 <= scenario.robot.grip_force <= 235.0:

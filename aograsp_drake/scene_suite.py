@@ -58,12 +58,19 @@ def _realworld_cells() -> list[tuple[str, str, list[str]]]:
     cells = []
     for handle in HANDLES:
         cells.append(("closed", f"handle={handle}", [f"cabinet_{handle}_hinge_{h}" for h in HINGES]))
-    cells += [("closed", "object=drawer", ["drawer"]), ("closed", "object=microwave", list(MICROWAVES)),
-              ("closed", "object=toaster_oven", ["toaster_oven"])]
+    cells += [
+        ("closed", "object=drawer", ["drawer"]),
+        ("closed", "object=microwave", list(MICROWAVES)),
+        ("closed", "object=toaster_oven", ["toaster_oven"]),
+    ]
     for hinge in HINGES:
         cells.append(("open", f"hinge={hinge}", [f"cabinet_{h}_hinge_{hinge}" for h in HANDLES]))
-    cells += [("open", "object=drawer", ["drawer"]), ("open", "object=microwave", list(MICROWAVES)),
-              ("open", "object=toaster_oven", ["toaster_oven"]), ("open", "object=cardboard_box", ["cardboard_box"])]
+    cells += [
+        ("open", "object=drawer", ["drawer"]),
+        ("open", "object=microwave", list(MICROWAVES)),
+        ("open", "object=toaster_oven", ["toaster_oven"]),
+        ("open", "object=cardboard_box", ["cardboard_box"]),
+    ]
     return cells
 
 
@@ -126,10 +133,18 @@ def realworld_scene_specs(seed: int = 0) -> list[SceneSpec]:
     return _scene_specs(_realworld_cells(), SCENES_PER_CELL, seed)
 
 
-def procedural_scene_specs(seed: int = 0, split: str = "val", scenes_per_cell: int = PROCEDURAL_SCENES_PER_CELL,
-                           instances_per_category: int = PROCEDURAL_INSTANCES_PER_CATEGORY) -> list[SceneSpec]:
-    return _scene_specs(_procedural_cells(split, instances_per_category), scenes_per_cell, seed,
-                        support_height=_reachable_support_height)
+def procedural_scene_specs(
+    seed: int = 0,
+    split: str = "val",
+    scenes_per_cell: int = PROCEDURAL_SCENES_PER_CELL,
+    instances_per_category: int = PROCEDURAL_INSTANCES_PER_CATEGORY,
+) -> list[SceneSpec]:
+    return _scene_specs(
+        _procedural_cells(split, instances_per_category),
+        scenes_per_cell,
+        seed,
+        support_height=_reachable_support_height,
+    )
 
 
 def _vec(values) -> str:
@@ -178,6 +193,8 @@ def write_suite(out_dir: Path, specs: list[SceneSpec], suite: str) -> list[Path]
         path = out_dir / f"{spec.name}.yaml"
         path.write_text(scene_yaml(spec, suite))
         paths.append(path)
-    index = "name,state,cell,object\n" + "".join(f"{s.name},{s.state},{s.cell},{s.object_name}\n" for s in specs)
+    index = "name,state,cell,object\n" + "".join(
+        f"{s.name},{s.state},{s.cell},{s.object_name}\n" for s in specs
+    )
     (out_dir / "suite.csv").write_text(index)
     return paths

@@ -11,14 +11,23 @@ Each subcommand is a small function taking the parsed arguments, registered in
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import (
-    Box, ClippingRange, ColorRenderCamera, DepthRange, DepthRenderCamera, MakeRenderEngineVtk,
-    LightParameter, RenderCameraCore, RenderEngineVtkParams, StartMeshcat,
+    Box,
+    ClippingRange,
+    ColorRenderCamera,
+    DepthRange,
+    DepthRenderCamera,
+    LightParameter,
+    MakeRenderEngineVtk,
+    RenderCameraCore,
+    RenderEngineVtkParams,
+    StartMeshcat,
 )
 from pydrake.math import RigidTransform
 from pydrake.multibody.meshcat import JointSliders
@@ -30,7 +39,10 @@ from pydrake.visualization import AddDefaultVisualization
 
 from aograsp_drake.objects import CATEGORIES, ObjectFiles, list_named_objects, resolve_object
 from aograsp_drake.objects.viewpoints import (
-    fit_distance, look_at, posed_bbox, viewing_direction,
+    fit_distance,
+    look_at,
+    posed_bbox,
+    viewing_direction,
 )
 
 RENDERER = "vtk"
@@ -38,7 +50,7 @@ FLOOR_RGBA = np.array([0.82, 0.82, 0.8, 1.0])
 
 
 def object_name(category_or_name: str, seed: int | None) -> str:
-    """"Microwave" + seed 3 → "Microwave:3"; real-world names and "Cat:seed" pass through."""
+    """ "Microwave" + seed 3 → "Microwave:3"; real-world names and "Cat:seed" pass through."""
     if category_or_name in CATEGORIES:
         return f"{category_or_name}:{seed or 0}"
     return category_or_name
@@ -66,16 +78,18 @@ def set_joint_positions(plant, context, instance, joint_positions: dict):
 def render_params() -> RenderEngineVtkParams:
     """A camera headlight plus a directional light from above (soft furniture-showroom
     shading; the default is the headlight alone)."""
-    return RenderEngineVtkParams(lights=[
-        LightParameter(type="directional", frame="camera", direction=[0, 0, 1], intensity=0.75),
-        LightParameter(type="directional", frame="world", direction=[-0.4, 0.3, -1.0],
-                       intensity=0.55),
-    ])
+    return RenderEngineVtkParams(
+        lights=[
+            LightParameter(type="directional", frame="camera", direction=[0, 0, 1], intensity=0.75),
+            LightParameter(type="directional", frame="world", direction=[-0.4, 0.3, -1.0], intensity=0.55),
+        ]
+    )
 
 
 def add_floor(plant):
-    plant.RegisterVisualGeometry(plant.world_body(), RigidTransform([0, 0, -0.005]),
-                                 Box(6.0, 6.0, 0.01), "floor", FLOOR_RGBA)
+    plant.RegisterVisualGeometry(
+        plant.world_body(), RigidTransform([0, 0, -0.005]), Box(6.0, 6.0, 0.01), "floor", FLOOR_RGBA
+    )
 
 
 def object_scene_builder(files: ObjectFiles):
@@ -90,17 +104,24 @@ def object_scene_builder(files: ObjectFiles):
     return builder, plant, scene_graph, instance
 
 
-def render_images(files: ObjectFiles, joint_positions: dict, X_OC, width=320, height=240,
-                  fov_y=np.radians(45.0)):
+def render_images(
+    files: ObjectFiles, joint_positions: dict, X_OC, width=320, height=240, fov_y=np.radians(45.0)
+):
     """(rgb H×W×3 uint8, depth H×W float32 metres, object mask H×W bool) of the object in
     the given joint state seen from X_OC (object welded at the world origin, on a floor),
     rendered by Drake's RgbdSensor with VTK on the CPU."""
     builder, plant, scene_graph, instance = object_scene_builder(files)
-    core = RenderCameraCore(RENDERER, CameraInfo(width, height, fov_y),
-                            ClippingRange(0.05, 20.0), RigidTransform())
-    sensor = builder.AddSystem(RgbdSensor(
-        scene_graph.world_frame_id(), RigidTransform(np.asarray(X_OC)),
-        ColorRenderCamera(core, False), DepthRenderCamera(core, DepthRange(0.06, 19.0))))
+    core = RenderCameraCore(
+        RENDERER, CameraInfo(width, height, fov_y), ClippingRange(0.05, 20.0), RigidTransform()
+    )
+    sensor = builder.AddSystem(
+        RgbdSensor(
+            scene_graph.world_frame_id(),
+            RigidTransform(np.asarray(X_OC)),
+            ColorRenderCamera(core, False),
+            DepthRenderCamera(core, DepthRange(0.06, 19.0)),
+        )
+    )
     builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
@@ -114,14 +135,16 @@ def render_images(files: ObjectFiles, joint_positions: dict, X_OC, width=320, he
     return rgb, depth, np.isin(label, bodies)
 
 
-def render_object(files: ObjectFiles, joint_positions: dict, X_OC, width=320, height=240,
-                  fov_y=np.radians(45.0)) -> np.ndarray:
+def render_object(
+    files: ObjectFiles, joint_positions: dict, X_OC, width=320, height=240, fov_y=np.radians(45.0)
+) -> np.ndarray:
     """An RGB image (H×W×3 uint8); see `render_images`."""
     return render_images(files, joint_positions, X_OC, width, height, fov_y)[0]
 
 
-def front_view(metadata: dict, joint_state=None, yaw_deg=30.0, elevation_deg=18.0,
-               fov_y=np.radians(45.0), aspect=4 / 3):
+def front_view(
+    metadata: dict, joint_state=None, yaw_deg=30.0, elevation_deg=18.0, fov_y=np.radians(45.0), aspect=4 / 3
+):
     """A fixed three-quarter view that fits the object in the given joint state."""
     bbox = posed_bbox(metadata, joint_state)
     direction = viewing_direction(np.radians(yaw_deg), np.radians(elevation_deg))
@@ -150,10 +173,8 @@ def cmd_show(args) -> int:
     diagram = builder.Build()
     print(f"{files.name}: {files.model_path}")
     print(f"Meshcat: {meshcat.web_url()}  (Ctrl-C to quit)")
-    try:
+    with contextlib.suppress(KeyboardInterrupt):
         sliders.Run(diagram, None)
-    except KeyboardInterrupt:
-        pass
     return 0
 
 
@@ -168,7 +189,8 @@ def contact_sheet_entries(seeds_per_category=3):
     for name in list_named_objects():
         # Cabinets a quarter open so that the hinge placement shows.
         fraction = {"drawer": 0.35, "cardboard_box": 0.35}.get(
-            name, 0.25 if name.startswith("cabinet_") else 0.0)
+            name, 0.25 if name.startswith("cabinet_") else 0.0
+        )
         entries.append((name, name, fraction))
     return entries
 
@@ -206,12 +228,16 @@ def cmd_contact_sheet(args) -> int:
 
 
 def make_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m aograsp_drake.scenes", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m aograsp_drake.scenes",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     show = sub.add_parser("show", help="show an object in Meshcat with joint sliders")
-    show.add_argument("object", help=f"a category ({', '.join(CATEGORIES)}), a real-world "
-                                     "name or Category:seed")
+    show.add_argument(
+        "object", help=f"a category ({', '.join(CATEGORIES)}), a real-world name or Category:seed"
+    )
     show.add_argument("--seed", type=int, default=0)
     show.set_defaults(func=cmd_show)
     sheet = sub.add_parser("contact-sheet", help="render every category and real-world object")
@@ -224,9 +250,12 @@ def make_parser() -> argparse.ArgumentParser:
     sheet.add_argument("--supersample", type=int, default=2)
     sheet.set_defaults(func=cmd_contact_sheet)
     suite = sub.add_parser("make-suite", help="write a suite of scenario YAMLs")
-    suite.add_argument("suite", choices=["realworld", "procedural"],
-                       help="realworld: the paper's 120 hardware-style scenes; procedural: the development suite of "
-                            "held-out procedural instances (a closed and an open cell per category)")
+    suite.add_argument(
+        "suite",
+        choices=["realworld", "procedural"],
+        help="realworld: the paper's 120 hardware-style scenes; procedural: the development suite of "
+        "held-out procedural instances (a closed and an open cell per category)",
+    )
     suite.add_argument("--out", help="default: scenarios/realworld, scenarios/procedural_<split>")
     suite.add_argument("--seed", type=int, default=0)
     suite.add_argument("--split", default="val", choices=["val", "test"], help="procedural: whose instances")

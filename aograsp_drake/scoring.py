@@ -13,19 +13,27 @@ import math
 OUTCOMES = ("success", "no_points", "no_feasible_grasp", "missed", "slipped", "not_actuated", "incomplete")
 
 
-def joint_moved_enough(joint_type: str, displacement: float, revolute_success_deg: float, prismatic_success_m: float) -> bool:
+def joint_moved_enough(
+    joint_type: str, displacement: float, revolute_success_deg: float, prismatic_success_m: float
+) -> bool:
     if joint_type == "revolute":
         return math.degrees(abs(displacement)) >= revolute_success_deg
     return abs(displacement) >= prismatic_success_m
 
 
-def score_episode(plan_reason: str, record, joint_type: str | None, task, max_contact_gap: float = 0.05) -> dict:
+def score_episode(
+    plan_reason: str, record, joint_type: str | None, task, max_contact_gap: float = 0.05
+) -> dict:
     """The outcome fields of one episode (a JSON-ready dict)."""
     fields = {
         "target_part": record.target_part,
         "parts_touched_at_actuation_start": list(record.parts_touched_at_start),
         "joint_displacement": round(float(record.max_target_displacement), 6),
-        "contact_kept": bool(record.actuation_started and record.longest_contact_gap <= max_contact_gap and record.contact_at_end),
+        "contact_kept": bool(
+            record.actuation_started
+            and record.longest_contact_gap <= max_contact_gap
+            and record.contact_at_end
+        ),
         "longest_contact_gap_s": round(float(record.longest_contact_gap), 3),
         "touched_fixed_parts": bool(record.touched_fixed_parts),
         "max_penetration_mm": round(1000.0 * float(record.max_penetration), 3),
@@ -38,7 +46,9 @@ def score_episode(plan_reason: str, record, joint_type: str | None, task, max_co
         outcome = "not_actuated"
     elif not fields["contact_kept"]:
         outcome = "slipped"
-    elif not joint_moved_enough(joint_type, record.max_target_displacement, task.revolute_success_deg, task.prismatic_success_m):
+    elif not joint_moved_enough(
+        joint_type, record.max_target_displacement, task.revolute_success_deg, task.prismatic_success_m
+    ):
         outcome = "not_actuated"
     else:
         outcome = "success"

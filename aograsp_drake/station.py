@@ -82,11 +82,15 @@ def robot_directives(robot: RobotConfig) -> list[ModelDirective]:
     X_FG = make_transform([0.0, 0.0, 0.0], rpy_deg=[0.0, 0.0, float(np.rad2deg(FLANGE_TO_GRIPPER_YAW))])
     return [
         ModelDirective(add_model=AddModel(file=panda_arm_urdf().as_uri(), name=PANDA)),
-        ModelDirective(add_weld=AddWeld(parent="world", child=f"{PANDA}::{PANDA_BASE_LINK}", X_PC=robot.base_pose)),
+        ModelDirective(
+            add_weld=AddWeld(parent="world", child=f"{PANDA}::{PANDA_BASE_LINK}", X_PC=robot.base_pose)
+        ),
         ModelDirective(add_model=AddModel(file=gripper_model.PACKAGE_URI, name=GRIPPER)),
         ModelDirective(
             add_weld=AddWeld(
-                parent=f"{PANDA}::{PANDA_FLANGE_LINK}", child=f"{GRIPPER}::{gripper_model.BASE_LINK}", X_PC=X_FG
+                parent=f"{PANDA}::{PANDA_FLANGE_LINK}",
+                child=f"{GRIPPER}::{gripper_model.BASE_LINK}",
+                X_PC=X_FG,
             )
         ),
     ]
@@ -137,7 +141,9 @@ def _add_static_box(plant: MultibodyPlant, name: str, X_WBox: RigidTransform, si
 
 def add_floor(plant: MultibodyPlant) -> None:
     """The floor, z = 0 (a thick box: Drake warns that half spaces lack deformable contact)."""
-    _add_static_box(plant, "floor", RigidTransform([0.0, 0.0, -0.05]), (8.0, 8.0, 0.1), (0.78, 0.76, 0.72, 1.0))
+    _add_static_box(
+        plant, "floor", RigidTransform([0.0, 0.0, -0.05]), (8.0, 8.0, 0.1), (0.78, 0.76, 0.72, 1.0)
+    )
 
 
 def add_object_support(plant: MultibodyPlant, X_WO: RigidTransform, metadata: dict) -> None:
@@ -167,15 +173,22 @@ def filter_self_collisions(plant: MultibodyPlant, scene_graph) -> None:
     neither is contact we want to simulate (the planner keeps the arm away from itself).
     The gripper's coupling also sits inside link7's collision sphere by design of the mount."""
     manager = scene_graph.collision_filter_manager()
-    arm, gripper = _collision_ids(plant, _bodies(plant, PANDA)), _collision_ids(plant, _bodies(plant, GRIPPER))
+    arm, gripper = (
+        _collision_ids(plant, _bodies(plant, PANDA)),
+        _collision_ids(plant, _bodies(plant, GRIPPER)),
+    )
     manager.Apply(CollisionFilterDeclaration().ExcludeWithin(arm))
     manager.Apply(CollisionFilterDeclaration().ExcludeWithin(gripper))
     panda = plant.GetModelInstanceByName(PANDA)
-    wrist = _collision_ids(plant, [plant.GetBodyByName(name, panda) for name in ("panda_link6", "panda_link7")])
+    wrist = _collision_ids(
+        plant, [plant.GetBodyByName(name, panda) for name in ("panda_link6", "panda_link7")]
+    )
     manager.Apply(CollisionFilterDeclaration().ExcludeBetween(wrist, gripper))
     # The base link's neighbour reaches into the floor by the collision model's design.
     shoulder = _collision_ids(plant, [plant.GetBodyByName("panda_link1", panda)])
-    manager.Apply(CollisionFilterDeclaration().ExcludeBetween(shoulder, _collision_ids(plant, [plant.world_body()])))
+    manager.Apply(
+        CollisionFilterDeclaration().ExcludeBetween(shoulder, _collision_ids(plant, [plant.world_body()]))
+    )
 
 
 def set_default_state(plant: MultibodyPlant, scenario: Scenario, has_object: bool) -> None:
@@ -189,11 +202,15 @@ def set_default_state(plant: MultibodyPlant, scenario: Scenario, has_object: boo
     for joint_name, q in scenario.object.joint_positions.items():
         if not plant.HasJointNamed(joint_name, instance):
             names = [plant.get_joint(j).name() for j in plant.GetJointIndices(instance)]
-            raise ValueError(f"object.joint_positions: the object has no joint {joint_name!r} (joints: {names})")
+            raise ValueError(
+                f"object.joint_positions: the object has no joint {joint_name!r} (joints: {names})"
+            )
         plant.GetJointByName(joint_name, instance).set_default_positions([q])
 
 
-def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None, object_model: ObjectModel | None = None) -> Diagram:
+def MakeStation(
+    scenario: Scenario, meshcat: Meshcat | None = None, object_model: ObjectModel | None = None
+) -> Diagram:
     """The whole simulated hardware of a scenario as one Diagram (see the module docstring)."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(scenario.plant_config, builder)
@@ -222,7 +239,9 @@ def MakeStation(scenario: Scenario, meshcat: Meshcat | None = None, object_model
     builder.ExportInput(driver.get_input_port(), f"{GRIPPER}.command")
     builder.ExportOutput(plant.get_state_output_port(gripper), f"{GRIPPER}.state")
     if object_model is not None:
-        builder.ExportOutput(plant.get_state_output_port(plant.GetModelInstanceByName(OBJECT)), f"{OBJECT}.state")
+        builder.ExportOutput(
+            plant.get_state_output_port(plant.GetModelInstanceByName(OBJECT)), f"{OBJECT}.state"
+        )
     builder.ExportInput(plant.get_applied_spatial_force_input_port(), "applied_spatial_force")
     builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
     builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
@@ -276,7 +295,9 @@ def make_arm_controller_plant(scenario: Scenario) -> MultibodyPlant:
     gripper_only.Finalize()
     context = gripper_only.CreateDefaultContext()
     base_frame = gripper_only.GetFrameByName(gripper_model.BASE_LINK)
-    body_indices = [i for i in gripper_only.GetBodyIndices(gripper_only.GetModelInstanceByName("robotiq_2f85"))]
+    body_indices = [
+        i for i in gripper_only.GetBodyIndices(gripper_only.GetModelInstanceByName("robotiq_2f85"))
+    ]
     M_GBo_B = gripper_only.CalcSpatialInertia(context, base_frame, body_indices)
 
     plant = MultibodyPlant(0.0)

@@ -54,47 +54,116 @@ class Benchmark:
 
 
 def script(name: str, full: list[str], quick: list[str]) -> Callable[[bool, str], list[str]]:
-    return lambda is_quick, out: [sys.executable, f"benchmarks/{name}", *(quick if is_quick else full),
-                                  "--json", out]
+    return lambda is_quick, out: [
+        sys.executable,
+        f"benchmarks/{name}",
+        *(quick if is_quick else full),
+        "--json",
+        out,
+    ]
 
 
 def predict_rows(r):
     return [
-        Row(f"prediction latency, batch 1, 4096 points, {r['threads']}-thread", r["forward_batch1_wall_ms"],
-            "ms", "target (issue)", PREDICT_TARGET_MS, True),
-        Row("prediction per cloud at batch 16", r["per_cloud_batch16_wall_ms"], "ms",
-            "batch 1", r["forward_batch1_wall_ms"], True),
-        Row("ball query, 4 levels, batch 1", r["ball_query_wall_ms"], "ms",
-            "naive per-centre loop", r["naive_ball_query_wall_ms"], True),
-    ] + ([
-        Row("geometry (FPS, ball query, three-NN), 4 levels, compiled", r["geometry_compiled_wall_ms"], "ms",
-            "NumPy implementation", r["geometry_numpy_wall_ms"], True),
-    ] if "geometry_compiled_wall_ms" in r else [])
+        Row(
+            f"prediction latency, batch 1, 4096 points, {r['threads']}-thread",
+            r["forward_batch1_wall_ms"],
+            "ms",
+            "target (issue)",
+            PREDICT_TARGET_MS,
+            True,
+        ),
+        Row(
+            "prediction per cloud at batch 16",
+            r["per_cloud_batch16_wall_ms"],
+            "ms",
+            "batch 1",
+            r["forward_batch1_wall_ms"],
+            True,
+        ),
+        Row(
+            "ball query, 4 levels, batch 1",
+            r["ball_query_wall_ms"],
+            "ms",
+            "naive per-centre loop",
+            r["naive_ball_query_wall_ms"],
+            True,
+        ),
+    ] + (
+        [
+            Row(
+                "geometry (FPS, ball query, three-NN), 4 levels, compiled",
+                r["geometry_compiled_wall_ms"],
+                "ms",
+                "NumPy implementation",
+                r["geometry_numpy_wall_ms"],
+                True,
+            ),
+        ]
+        if "geometry_compiled_wall_ms" in r
+        else []
+    )
 
 
 def cloud_rows(r):
     # The naive normals put in place of the vectorised ones, as extraction would see them.
     with_naive = r["extract_clean_ms"] - r["stage_normals_ms"] + r["naive_normals_4096_extrapolated_ms"]
     return [
-        Row("cloud extraction, 640x480 -> 4096 points", r["extract_clean_ms"], "ms",
-            "same, naive normals (est.)", with_naive, True),
-        Row("normal estimation, 4096 points", r["stage_normals_ms"], "ms",
-            "naive per-point loop (scaled)", r["naive_normals_4096_extrapolated_ms"], True),
+        Row(
+            "cloud extraction, 640x480 -> 4096 points",
+            r["extract_clean_ms"],
+            "ms",
+            "same, naive normals (est.)",
+            with_naive,
+            True,
+        ),
+        Row(
+            "normal estimation, 4096 points",
+            r["stage_normals_ms"],
+            "ms",
+            "naive per-point loop (scaled)",
+            r["naive_normals_4096_extrapolated_ms"],
+            True,
+        ),
     ]
 
 
 def datagen_rows(r):
-    rows = [Row("floating-gripper trials/s/worker, 1 worker", r["trials_per_s"], "trials/s",
-                "target (issue 6)", TRIALS_TARGET, False)]
+    rows = [
+        Row(
+            "floating-gripper trials/s/worker, 1 worker",
+            r["trials_per_s"],
+            "trials/s",
+            "target (issue 6)",
+            TRIALS_TARGET,
+            False,
+        )
+    ]
     if "parallel_trials_per_s" in r:
-        rows.append(Row(f"floating-gripper trials/s, {r['workers']} workers", r["parallel_trials_per_s"],
-                        "trials/s", "1 worker", r["loop_trials_per_s"], False))
+        rows.append(
+            Row(
+                f"floating-gripper trials/s, {r['workers']} workers",
+                r["parallel_trials_per_s"],
+                "trials/s",
+                "1 worker",
+                r["loop_trials_per_s"],
+                False,
+            )
+        )
     return rows
 
 
 def episode_rows(r):
-    return [Row("full-episode real-time factor", r["realtime_factor"], "x real time",
-                "bare station, same sim time", r["bare_station_realtime_factor"], False)]
+    return [
+        Row(
+            "full-episode real-time factor",
+            r["realtime_factor"],
+            "x real time",
+            "bare station, same sim time",
+            r["bare_station_realtime_factor"],
+            False,
+        )
+    ]
 
 
 def episode_note(r):
@@ -102,52 +171,98 @@ def episode_note(r):
 
 
 def e2e_rows(r):
-    return [Row("end-to-end wall time, default scenario", r["process_wall_time"], "s",
-                "simulated time (real time)", r["sim_time"], True)]
+    return [
+        Row(
+            "end-to-end wall time, default scenario",
+            r["process_wall_time"],
+            "s",
+            "simulated time (real time)",
+            r["sim_time"],
+            True,
+        )
+    ]
 
 
 def e2e_note(r):
     start_up = r["process_wall_time"] - r["build_time"] - r["wall_time"]
-    return (f"{r['outcome']}; {start_up:.1f} s start-up (interpreter, imports, scoring) + "
-            f"{r['build_time']:.1f} s build + {r['wall_time']:.1f} s simulation")
+    return (
+        f"{r['outcome']}; {start_up:.1f} s start-up (interpreter, imports, scoring) + "
+        f"{r['build_time']:.1f} s build + {r['wall_time']:.1f} s simulation"
+    )
 
 
 def sim_rows(r):
-    return [Row(f"hold-still real-time factor, full diagram, {r['duration']:g} s", r["realtime_factor"],
-                "x real time", "bare plant", r["bare_realtime_factor"], False)]
+    return [
+        Row(
+            f"hold-still real-time factor, full diagram, {r['duration']:g} s",
+            r["realtime_factor"],
+            "x real time",
+            "bare plant",
+            r["bare_realtime_factor"],
+            False,
+        )
+    ]
 
 
 def orientation_rows(r):
     return [
-        Row(f"grasp orientations, {r['candidates']} candidates", r["pool_ms"], "ms",
-            "per-candidate loop", r["naive_pool_ms"], True),
-        Row(f"rigid scoring, {r['points']} points", r["rigid_ms"], "ms",
-            "per-candidate loop (scaled)", r["naive_rigid_ms"], True),
+        Row(
+            f"grasp orientations, {r['candidates']} candidates",
+            r["pool_ms"],
+            "ms",
+            "per-candidate loop",
+            r["naive_pool_ms"],
+            True,
+        ),
+        Row(
+            f"rigid scoring, {r['points']} points",
+            r["rigid_ms"],
+            "ms",
+            "per-candidate loop (scaled)",
+            r["naive_rigid_ms"],
+            True,
+        ),
     ]
 
 
 BENCHMARKS = {
     # One torch thread, as AOGraspNetworkScorer uses in an episode (a second thread stalls on a
     # shared 2-core machine, ~10x at batch 1).
-    "predict": Benchmark("prediction (predict_speed.py)",
-                         script("predict_speed.py", ["--threads", "1"],
-                                ["--threads", "1", "--runs", "3", "--batch16-runs", "1"]), predict_rows),
-    "cloud": Benchmark("cloud extraction (cloud_extraction_speed.py)",
-                       script("cloud_extraction_speed.py", [], ["--repeats", "3", "--naive-subsample", "128"]),
-                       cloud_rows),
+    "predict": Benchmark(
+        "prediction (predict_speed.py)",
+        script(
+            "predict_speed.py", ["--threads", "1"], ["--threads", "1", "--runs", "3", "--batch16-runs", "1"]
+        ),
+        predict_rows,
+    ),
+    "cloud": Benchmark(
+        "cloud extraction (cloud_extraction_speed.py)",
+        script("cloud_extraction_speed.py", [], ["--repeats", "3", "--naive-subsample", "128"]),
+        cloud_rows,
+    ),
     # DATAGEN_SPEED_UNITS=0: the script's whole-shard part renders 20 views per state, minutes.
-    "datagen": Benchmark("floating-gripper trials (datagen_speed.py)",
-                         script("datagen_speed.py", ["--trials", "200"], ["--trials", "40"]), datagen_rows,
-                         env={"DATAGEN_SPEED_UNITS": "0"}),
-    "episode": Benchmark("full episode (episode_speed.py)", script("episode_speed.py", [], []), episode_rows,
-                         note=episode_note),
-    "e2e": Benchmark("python -m aograsp_drake.run scenarios/default.yaml",
-                     lambda is_quick, out: [sys.executable, "-m", "aograsp_drake.run", "scenarios/default.yaml"],
-                     e2e_rows, note=e2e_note, stdout_json=True),
+    "datagen": Benchmark(
+        "floating-gripper trials (datagen_speed.py)",
+        script("datagen_speed.py", ["--trials", "200"], ["--trials", "40"]),
+        datagen_rows,
+        env={"DATAGEN_SPEED_UNITS": "0"},
+    ),
+    "episode": Benchmark(
+        "full episode (episode_speed.py)", script("episode_speed.py", [], []), episode_rows, note=episode_note
+    ),
+    "e2e": Benchmark(
+        "python -m aograsp_drake.run scenarios/default.yaml",
+        lambda is_quick, out: [sys.executable, "-m", "aograsp_drake.run", "scenarios/default.yaml"],
+        e2e_rows,
+        note=e2e_note,
+        stdout_json=True,
+    ),
     "sim": Benchmark("station (sim_speed.py)", script("sim_speed.py", [], ["--duration", "1"]), sim_rows),
-    "orientation": Benchmark("orientation search (orientation_speed.py)",
-                             script("orientation_speed.py", [], ["--repeats", "1", "--naive-rigid-points", "64"]),
-                             orientation_rows),
+    "orientation": Benchmark(
+        "orientation search (orientation_speed.py)",
+        script("orientation_speed.py", [], ["--repeats", "1", "--naive-rigid-points", "64"]),
+        orientation_rows,
+    ),
 }
 
 
@@ -160,8 +275,14 @@ def run_benchmark(name: str, benchmark: Benchmark, quick: bool) -> dict:
         record = {"command": command}
         start = time.perf_counter()
         try:
-            done = subprocess.run(command, cwd=ROOT, env={**os.environ, **benchmark.env},
-                                  capture_output=True, text=True, timeout=TIMEOUT_S)
+            done = subprocess.run(
+                command,
+                cwd=ROOT,
+                env={**os.environ, **benchmark.env},
+                capture_output=True,
+                text=True,
+                timeout=TIMEOUT_S,
+            )
         except subprocess.TimeoutExpired:
             done = None
         record["wall_s"] = time.perf_counter() - start
@@ -193,8 +314,13 @@ def machine() -> dict:
             model = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
     except (OSError, StopIteration):
         pass
-    return {"cpu": model, "nproc": len(os.sched_getaffinity(0)), "cpu_count": os.cpu_count(),
-            "load_average": os.getloadavg(), "python": platform.python_version()}
+    return {
+        "cpu": model,
+        "nproc": len(os.sched_getaffinity(0)),
+        "cpu_count": os.cpu_count(),
+        "load_average": os.getloadavg(),
+        "python": platform.python_version(),
+    }
 
 
 def number(x: float) -> str:
@@ -208,12 +334,19 @@ def number(x: float) -> str:
 def print_table(rows: list[list[str]]) -> None:
     """A Markdown table, numbers right-aligned; a failure's long message does not widen its column."""
     header = ["figure", "value", "unit", "baseline (what)", "baseline value", "ratio"]
-    widths = [max(len(r[i]) for r in [header, *rows] if i != 1 or not r[1].startswith("failed"))
-              for i in range(len(header))]
+    widths = [
+        max(len(r[i]) for r in [header, *rows] if i != 1 or not r[1].startswith("failed"))
+        for i in range(len(header))
+    ]
     numeric = (False, True, False, False, True, True)
-    line = lambda cells: "| " + " | ".join(
-        c.rjust(w) if right and not c.startswith("failed") else c.ljust(w)
-        for c, w, right in zip(cells, widths, numeric)) + " |"
+
+    def line(cells):
+        padded = (
+            c.rjust(w) if right and not c.startswith("failed") else c.ljust(w)
+            for c, w, right in zip(cells, widths, numeric)
+        )
+        return "| " + " | ".join(padded) + " |"
+
     print(line(header))
     print("|" + "|".join("-" * (w + 2) for w in widths) + "|")
     for cells in rows:
@@ -241,8 +374,17 @@ def main() -> None:
         if "results" in record:
             try:
                 rows = benchmark.rows(record["results"])
-                cells = [[row.figure, number(row.value), row.unit, row.baseline, number(row.baseline_value),
-                          number(row.ratio)] for row in rows]
+                cells = [
+                    [
+                        row.figure,
+                        number(row.value),
+                        row.unit,
+                        row.baseline,
+                        number(row.baseline_value),
+                        number(row.ratio),
+                    ]
+                    for row in rows
+                ]
                 note = benchmark.note(record["results"]) if benchmark.note else None
             except (KeyError, TypeError, ZeroDivisionError) as e:
                 record["error"] = f"unexpected JSON: {type(e).__name__}: {e}"
@@ -254,20 +396,34 @@ def main() -> None:
         if note:
             notes.append(f"{name}: {note}")
 
-    load = lambda values: ", ".join(f"{x:.1f}" for x in values)
-    print(f"machine: {before['cpu']}, nproc {before['nproc']} (of {before['cpu_count']} CPUs), "
-          f"python {before['python']}")
-    print(f"load average (1, 5, 15 min): {load(before['load_average'])} before, {load(after)} after; "
-          f"{'--quick' if args.quick else 'default'} settings, "
-          f"{sum(r['wall_s'] for r in records.values()):.0f} s in all")
+    def load(values):
+        return ", ".join(f"{x:.1f}" for x in values)
+
+    print(
+        f"machine: {before['cpu']}, nproc {before['nproc']} (of {before['cpu_count']} CPUs), "
+        f"python {before['python']}"
+    )
+    print(
+        f"load average (1, 5, 15 min): {load(before['load_average'])} before, {load(after)} after; "
+        f"{'--quick' if args.quick else 'default'} settings, "
+        f"{sum(r['wall_s'] for r in records.values()):.0f} s in all"
+    )
     print("ratio: baseline / value for times, value / baseline for rates: > 1 is better than the baseline\n")
     print_table(table)
     if notes:
         print("\n" + "\n".join(notes))
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"machine": {**before, "load_average_after": after}, "quick": args.quick,
-                       "rows": rows_json, "benchmarks": records}, f, indent=2)
+            json.dump(
+                {
+                    "machine": {**before, "load_average_after": after},
+                    "quick": args.quick,
+                    "rows": rows_json,
+                    "benchmarks": records,
+                },
+                f,
+                indent=2,
+            )
 
 
 if __name__ == "__main__":

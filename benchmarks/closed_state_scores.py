@@ -26,12 +26,22 @@ def closed_state_rows(checkpoint: str, data_dir: Path, shards: list[str], views:
         for view, (cloud_C, heatmap) in enumerate(zip(clouds_C, heatmaps)):
             scores = score_cloud(model, cloud_C)
             positive = heatmap > 0
-            row = dict(shard=shard, view=view, positives=int(positive.sum()), max_score=float(scores.max()),
-                       positive_mean=float("nan"), positive_max=float("nan"), top1_to_positive_m=float("nan"))
+            row = dict(
+                shard=shard,
+                view=view,
+                positives=int(positive.sum()),
+                max_score=float(scores.max()),
+                positive_mean=float("nan"),
+                positive_max=float("nan"),
+                top1_to_positive_m=float("nan"),
+            )
             if positive.any():
                 top = int(np.argmax(scores))
-                row.update(positive_mean=float(scores[positive].mean()), positive_max=float(scores[positive].max()),
-                           top1_to_positive_m=float(np.linalg.norm(cloud_C[positive] - cloud_C[top], axis=1).min()))
+                row.update(
+                    positive_mean=float(scores[positive].mean()),
+                    positive_max=float(scores[positive].max()),
+                    top1_to_positive_m=float(np.linalg.norm(cloud_C[positive] - cloud_C[top], axis=1).min()),
+                )
             rows.append(row)
     return rows
 
@@ -48,8 +58,10 @@ def main(argv=None) -> int:
         parser.error(f"no such shard in {args.data}/shards: {', '.join(missing)}")
     print("shard view positives max_score positive_mean positive_max top1_to_positive_m")
     for r in closed_state_rows(args.checkpoint, args.data, args.shards, args.views):
-        print(f"{r['shard']} {r['view']} {r['positives']} {r['max_score']:.3f} {r['positive_mean']:.3f} "
-              f"{r['positive_max']:.3f} {r['top1_to_positive_m']:.3f}")
+        print(
+            f"{r['shard']} {r['view']} {r['positives']} {r['max_score']:.3f} {r['positive_mean']:.3f} "
+            f"{r['positive_max']:.3f} {r['top1_to_positive_m']:.3f}"
+        )
     return 0
 
 

@@ -17,7 +17,6 @@ Run: .venv/bin/python benchmarks/cloud_extraction_speed.py [--repeats 7] [--json
 import argparse
 import json
 import platform
-import time
 
 import numpy as np
 from _timing import median_ms
@@ -58,8 +57,6 @@ def make_scene():
     return depth, label, intrinsics
 
 
-
-
 def naive_normals(points, queries, k):
     """Baseline: one kd-tree query, covariance and eigh per point, in Python."""
     tree = cKDTree(points)
@@ -91,7 +88,12 @@ def main():
     )
     results["extract_noisy_ms"] = median_ms(
         lambda: extract_segmented_cloud(
-            depth, label, intrinsics, [TARGET], X_WC, noise=noise,
+            depth,
+            label,
+            intrinsics,
+            [TARGET],
+            X_WC,
+            noise=noise,
             rng=np.random.default_rng(0),
         ),
         repeats,
@@ -111,7 +113,7 @@ def main():
         context = system.CreateDefaultContext()
         system.GetInputPort("label_image").FixValue(context, label_image)
 
-        def evaluate_system():
+        def evaluate_system(system=system, context=context):
             system.GetInputPort("depth_image").FixValue(context, depth_image)
             system.GetOutputPort("point_cloud_C").Eval(context)
             system.GetOutputPort("point_cloud_W").Eval(context)
@@ -122,15 +124,11 @@ def main():
     window = mask_window(mask, margin=noise.margin_px() + 1)
     depth_window, label_window = depth[window], label[window]
     results["stage_noise_ms"] = median_ms(
-        lambda: apply_depth_noise(
-            depth_window, label_window, noise, np.random.default_rng(0), intrinsics.fx
-        ),
+        lambda: apply_depth_noise(depth_window, label_window, noise, np.random.default_rng(0), intrinsics.fx),
         repeats,
     )
     results["stage_back_projection_ms"] = median_ms(
-        lambda: depth_to_cloud(
-            depth, label, intrinsics, [TARGET], flying_pixel_threshold=None
-        ),
+        lambda: depth_to_cloud(depth, label, intrinsics, [TARGET], flying_pixel_threshold=None),
         repeats,
     )
     depth_nan = depth_with_invalid_as_nan(depth[mask_window(mask, 1)])
@@ -139,13 +137,9 @@ def main():
     )
     cloud = depth_to_cloud(depth, label, intrinsics, [TARGET]).points_C
     results["num_valid_points"] = int(cloud.shape[0])
-    results["stage_fps_ms"] = median_ms(
-        lambda: farthest_point_indices(cloud, NUM_POINTS), repeats
-    )
+    results["stage_fps_ms"] = median_ms(lambda: farthest_point_indices(cloud, NUM_POINTS), repeats)
     sampled = cloud[farthest_point_indices(cloud, NUM_POINTS)]
-    results["stage_normals_ms"] = median_ms(
-        lambda: estimate_normals(sampled, NUM_NORMAL_NEIGHBORS), repeats
-    )
+    results["stage_normals_ms"] = median_ms(lambda: estimate_normals(sampled, NUM_NORMAL_NEIGHBORS), repeats)
 
     # Naive baseline (per-point Python loop) on a subsample, scaled to 4096.
     subsample = sampled[:: NUM_POINTS // args.naive_subsample]
@@ -162,14 +156,18 @@ def main():
     )
     results["machine"] = f"{platform.processor() or platform.machine()}, python {platform.python_version()}"
 
-    print(f"image {WIDTH}x{HEIGHT}, target mask {100 * results['mask_fraction']:.1f} %,"
-          f" {results['num_valid_points']} valid points -> {NUM_POINTS}; median of {repeats}")
+    print(
+        f"image {WIDTH}x{HEIGHT}, target mask {100 * results['mask_fraction']:.1f} %,"
+        f" {results['num_valid_points']} valid points -> {NUM_POINTS}; median of {repeats}"
+    )
     for key, value in results.items():
         if key.endswith("_ms"):
             print(f"  {key[:-3]:<40s} {value:8.1f} ms")
-    print(f"  naive per-point-loop normals measured on {results['naive_normals_subsample']}"
-          f" points, scaled to {NUM_POINTS}: speed-up of estimate_normals"
-          f" x{results['normals_speedup_vs_naive']:.1f}")
+    print(
+        f"  naive per-point-loop normals measured on {results['naive_normals_subsample']}"
+        f" points, scaled to {NUM_POINTS}: speed-up of estimate_normals"
+        f" x{results['normals_speedup_vs_naive']:.1f}"
+    )
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=2)

@@ -77,7 +77,9 @@ def sample_grasps(lab: FloatingGripperLab, count: int, rng: np.random.Generator,
     handles = [(part, h) for part in lab.metadata["parts"] for h in part["handles"]]
     num_pinch = int(round(MIX["pinch"] * count))
     num_normal = count - num_pinch - (int(round(MIX["handle"] * count)) if handles else 0)
-    points, faces = trimesh.sample.sample_surface(surface, num_normal + num_pinch, seed=int(rng.integers(2**31)))
+    points, faces = trimesh.sample.sample_surface(
+        surface, num_normal + num_pinch, seed=int(rng.integers(2**31))
+    )
     normals = surface.face_normals[faces]
     grasps = []
     for k, (p, n) in enumerate(zip(points, normals)):
@@ -96,7 +98,11 @@ def sample_grasps(lab: FloatingGripperLab, count: int, rng: np.random.Generator,
         X_OG = handle_grasp(handle, open_motions.get(part["joint"]))
         along = X_OG.rotation().col(0) * rng.uniform(-0.5, 0.5) * handle["length"]
         jitter = RigidTransform(RotationMatrix.MakeZRotation(rng.normal(0, 0.5)), rng.normal(0, 0.01, 3))
-        grasps.append((RigidTransform(X_OG.translation() + along) @ RigidTransform(X_OG.rotation()) @ jitter).GetAsMatrix4())
+        grasps.append(
+            (
+                RigidTransform(X_OG.translation() + along) @ RigidTransform(X_OG.rotation()) @ jitter
+            ).GetAsMatrix4()
+        )
     order = rng.permutation(len(grasps))
     return [grasps[i] for i in order]
 
@@ -127,7 +133,9 @@ def run_worker(args: tuple) -> dict:
             cpu = time.process_time()
             result = lab.run_trial(X_OG)
             cpu = time.process_time() - cpu
-            records.append((result.outcome, result.wall_time, result.sim_time, dict(result.phase_wall_times), cpu))
+            records.append(
+                (result.outcome, result.wall_time, result.sim_time, dict(result.phase_wall_times), cpu)
+            )
     return dict(
         records=records,
         setup_time=setup_time,
@@ -165,13 +173,20 @@ def main() -> None:
     sim_cpu = sum(r[4] for r in simulated)
 
     print(f"object {args.object}, {len(records)} trials (closed + open state), 1 worker")
-    print("load average (1, 5, 15 min): " + ", ".join(f"{x:.1f}" for x in os.getloadavg()) + f" on {os.cpu_count()} CPUs")
+    print(
+        "load average (1, 5, 15 min): "
+        + ", ".join(f"{x:.1f}" for x in os.getloadavg())
+        + f" on {os.cpu_count()} CPUs"
+    )
     print("\n| outcome | trials |\n|---|---|")
     for outcome in OUTCOMES:
         print(f"| {outcome} | {counts.get(outcome, 0)} |")
     # Wall time is what a run gets; CPU time of this process shows the cost on a busy machine.
     print("\n| measure | per wall s | per CPU s |\n|---|---|---|")
-    print(f"| trials/s/worker, counting rejects ({len(records)}) | {len(records) / total_wall:.1f} | {len(records) / total_cpu:.1f} |")
+    print(
+        f"| trials/s/worker, counting rejects ({len(records)}) "
+        f"| {len(records) / total_wall:.1f} | {len(records) / total_cpu:.1f} |"
+    )
     if simulated:
         print(
             f"| trials/s/worker, simulated only ({len(simulated)}) | {len(simulated) / sim_wall:.1f} |"
@@ -179,7 +194,9 @@ def main() -> None:
         )
     if rejects:
         reject_wall, reject_cpu = sum(r[1] for r in rejects), sum(r[4] for r in rejects)
-        print(f"| rejects only ({len(rejects)}) | {len(rejects) / reject_wall:.0f} | {len(rejects) / reject_cpu:.0f} |")
+        print(
+            f"| rejects only ({len(rejects)}) | {len(rejects) / reject_wall:.0f} | {len(rejects) / reject_cpu:.0f} |"
+        )
     print(f"\nset-up (2 labs + grasp sampling) {single['setup_time']:.2f} s", end="")
     if simulated:
         print(f"; {np.mean([r[2] for r in simulated]):.2f} simulated s per simulated trial", end="")
@@ -195,14 +212,21 @@ def main() -> None:
     for phase in ("spawn", "close", "pull"):
         if phase_counts[phase]:
             mean = phase_totals[phase] / phase_counts[phase]
-            print(f"| {phase} | {phase_counts[phase]} | {mean * 1e3:.2f} ms | {phase_totals[phase] / total_wall:.0%} |")
+            print(
+                f"| {phase} | {phase_counts[phase]} | {mean * 1e3:.2f} ms | {phase_totals[phase] / total_wall:.0%} |"
+            )
     slowest = max(phase_totals, key=phase_totals.get)
     print(f"\nslowest phase (total wall time): {slowest}")
     numbers = dict(
-        object=args.object, trials=len(records), outcomes=dict(counts), setup_time=single["setup_time"],
-        trials_per_s=len(records) / total_wall, trials_per_cpu_s=len(records) / total_cpu,
+        object=args.object,
+        trials=len(records),
+        outcomes=dict(counts),
+        setup_time=single["setup_time"],
+        trials_per_s=len(records) / total_wall,
+        trials_per_cpu_s=len(records) / total_cpu,
         simulated_trials_per_s=len(simulated) / sim_wall if simulated else None,
-        loop_trials_per_s=len(records) / single["loop_wall"], phase_wall_totals=dict(phase_totals),
+        loop_trials_per_s=len(records) / single["loop_wall"],
+        phase_wall_totals=dict(phase_totals),
     )
 
     if args.workers > 1:
@@ -215,13 +239,19 @@ def main() -> None:
         single_rate = len(records) / single["loop_wall"]
         # Per CPU second of each worker: flat when the code scales and only the cores are short.
         cpu_rates = " / ".join(f"{len(r['records']) / r['loop_cpu']:.1f}" for r in results)
-        print("\n| workers | trials | trials/s, all workers (wall) | speed-up vs 1 | trials per CPU s, each worker |")
+        print(
+            "\n| workers | trials | trials/s, all workers (wall) | speed-up vs 1 | trials per CPU s, each worker |"
+        )
         print("|---|---|---|---|---|")
         print(f"| 1 | {len(records)} | {single_rate:.1f} | 1.00 | {len(records) / single['loop_cpu']:.1f} |")
         print(f"| {args.workers} | {trials} | {rate:.1f} | {rate / single_rate:.2f} | {cpu_rates} |")
         print("load average after: " + ", ".join(f"{x:.1f}" for x in os.getloadavg()))
-        numbers.update(workers=args.workers, parallel_trials=trials, parallel_trials_per_s=rate,
-                       parallel_speedup=rate / single_rate)
+        numbers.update(
+            workers=args.workers,
+            parallel_trials=trials,
+            parallel_trials_per_s=rate,
+            parallel_speedup=rate / single_rate,
+        )
     if args.json:
         with open(args.json, "w") as f:
             json.dump(numbers, f, indent=2)
@@ -246,7 +276,9 @@ def dataset_generation_speed(num_units: int) -> None:
     from aograsp_drake.datagen.work import run_work_unit
 
     with tempfile.TemporaryDirectory() as out:
-        units = plan_units(out, "train", ["Microwave"], 1, num_states=max(num_units, 1), num_views=20, num_trials=300)
+        units = plan_units(
+            out, "train", ["Microwave"], 1, num_states=max(num_units, 1), num_views=20, num_trials=300
+        )
         units = units[:num_units]
         run_work_unit(dataclasses_replace_views(units[0], 2))  # warm-up: imports, object cache
         tic = time.perf_counter()
@@ -255,7 +287,9 @@ def dataset_generation_speed(num_units: int) -> None:
     clouds = sum(s["clouds"] for s in summaries)
     trials = sum(s["trials"] for s in summaries)
     trial_time = sum(s["trial_time"] for s in summaries)
-    print(f"\ndataset generation, 1 worker: {len(units)} states, {clouds} clouds, {trials} trials in {wall:.1f} s")
+    print(
+        f"\ndataset generation, 1 worker: {len(units)} states, {clouds} clouds, {trials} trials in {wall:.1f} s"
+    )
     print("| measure | value |\n|---|---|")
     print(f"| clouds/min/worker | {60 * clouds / wall:.1f} |")
     print(f"| trials/s/worker (whole unit) | {trials / wall:.1f} |")
@@ -266,8 +300,12 @@ def dataset_generation_speed(num_units: int) -> None:
 def dataclasses_replace_views(unit, num_views: int):
     import dataclasses
 
-    return dataclasses.replace(unit, out_dir=unit.out_dir + "/warmup", num_trials=10,
-                               views=dataclasses.replace(unit.views, num_views=num_views))
+    return dataclasses.replace(
+        unit,
+        out_dir=unit.out_dir + "/warmup",
+        num_trials=10,
+        views=dataclasses.replace(unit.views, num_views=num_views),
+    )
 
 
 if __name__ == "__main__" and int(os.environ.get("DATAGEN_SPEED_UNITS", "2")) > 0:

@@ -52,9 +52,19 @@ if __name__ == "__main__":
     print(f"| simulation wall time (incl. perception and planning) | {summary['wall_time']:.2f} s |")
     print(f"| real-time factor | {summary['realtime_factor']:.2f} |")
     print(f"| whole episode wall time | {total:.2f} s |")
-    print(f"| baseline: bare station wall time, same sim time | {bare:.2f} s (RTF {summary['sim_time'] / bare:.2f}) |")
+    print(
+        f"| baseline: bare station wall time, same sim time | {bare:.2f} s (RTF {summary['sim_time'] / bare:.2f}) |"
+    )
     print(f"| episode / bare station | {summary['wall_time'] / bare:.2f} |")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({**summary, "episode_wall_time": total, "bare_station_wall_time": bare,
-                       "bare_station_realtime_factor": summary["sim_time"] / bare}, f, indent=2)
+            json.dump(
+                {
+                    **summary,
+                    "episode_wall_time": total,
+                    "bare_station_wall_time": bare,
+                    "bare_station_realtime_factor": summary["sim_time"] / bare,
+                },
+                f,
+                indent=2,
+            )

@@ -49,9 +49,12 @@ def add_box_body(plant, instance, name, size, mass, rgba, X_BG=RigidTransform())
 def build(name, time_step, with_contacts=True):
     files = resolve_object(name)
     builder = DiagramBuilder()
-    plant, _ = AddMultibodyPlant(MultibodyPlantConfig(
-        time_step=time_step, discrete_contact_approximation="sap", contact_model="point"),
-        builder)
+    plant, _ = AddMultibodyPlant(
+        MultibodyPlantConfig(
+            time_step=time_step, discrete_contact_approximation="sap", contact_model="point"
+        ),
+        builder,
+    )
     add_object(plant, files)
     if not with_contacts:
         plant.Finalize()
@@ -66,19 +69,27 @@ def build(name, time_step, with_contacts=True):
     for side, sign in (("left", 1.0), ("right", -1.0)):
         # Each finger slides on a rail fixed in the world along the closing direction w
         # (the rail frame's y axis).
-        rail = plant.AddFrame(FixedOffsetFrame(
-            f"finger_{side}_rail_frame", plant.world_frame(),
-            RigidTransform(RotationMatrix(R_WF), centre + sign * half_gap * w)))
-        finger = add_box_body(plant, instance, f"finger_{side}", FINGER_SIZE, 0.1,
-                              np.array([0.2, 0.2, 0.2, 1.0]))
-        plant.AddJoint(PrismaticJoint(f"finger_{side}_rail", rail, finger.body_frame(),
-                                      [0, 1, 0], -0.05, 0.05, 5.0))
+        rail = plant.AddFrame(
+            FixedOffsetFrame(
+                f"finger_{side}_rail_frame",
+                plant.world_frame(),
+                RigidTransform(RotationMatrix(R_WF), centre + sign * half_gap * w),
+            )
+        )
+        finger = add_box_body(
+            plant, instance, f"finger_{side}", FINGER_SIZE, 0.1, np.array([0.2, 0.2, 0.2, 1.0])
+        )
+        plant.AddJoint(
+            PrismaticJoint(f"finger_{side}_rail", rail, finger.body_frame(), [0, 1, 0], -0.05, 0.05, 5.0)
+        )
     top = files.metadata["bbox"]["max"][2]
     for k in range(4):
-        body = add_box_body(plant, instance, f"loose_{k}", [0.06, 0.05, 0.04], 0.3,
-                            np.array([0.8, 0.3, 0.2, 1.0]))
-        plant.SetDefaultFloatingBaseBodyPose(body, RigidTransform([-0.08 + 0.06 * k, 0.03 * k,
-                                                           top + 0.05 + 0.05 * k]))
+        body = add_box_body(
+            plant, instance, f"loose_{k}", [0.06, 0.05, 0.04], 0.3, np.array([0.8, 0.3, 0.2, 1.0])
+        )
+        plant.SetDefaultFloatingBaseBodyPose(
+            body, RigidTransform([-0.08 + 0.06 * k, 0.03 * k, top + 0.05 + 0.05 * k])
+        )
     plant.Finalize()
     diagram = builder.Build()
     return plant, diagram
@@ -102,8 +113,9 @@ def run(name, time_step, duration, with_contacts=True):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--seeds", type=int, default=20)
     parser.add_argument("--duration", type=float, default=2.0)
     args = parser.parse_args()
@@ -112,8 +124,10 @@ def main():
     for time_step in (1e-3, 2e-3):
         rtf, rtf_cpu, contacts = run(name, time_step, args.duration)
         # The CPU-time factor is what an unloaded core gives on a shared machine.
-        print(f"time_step={time_step * 1e3:.0f} ms: real-time factor {rtf:.2f} "
-              f"(by CPU time {rtf_cpu:.2f}; {contacts} point contacts at the end)")
+        print(
+            f"time_step={time_step * 1e3:.0f} ms: real-time factor {rtf:.2f} "
+            f"(by CPU time {rtf_cpu:.2f}; {contacts} point contacts at the end)"
+        )
         _, alone, _ = run(name, time_step, args.duration, with_contacts=False)
         print(f"  the object alone (no contact): real-time factor by CPU time {alone:.2f}")
 

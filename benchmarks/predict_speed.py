@@ -34,8 +34,10 @@ from aograsp_drake.learning.preprocess import prepare_cloud
 
 def box_view_C(num_points: int, rng: np.random.Generator) -> np.ndarray:
     """A box's front face (z = 1 m) and right side face as a camera sees them, metres, frame C."""
-    points = np.stack([rng.uniform(-0.3, 0.3, num_points), rng.uniform(-0.4, 0.4, num_points),
-                       np.full(num_points, 1.0)], axis=1)
+    points = np.stack(
+        [rng.uniform(-0.3, 0.3, num_points), rng.uniform(-0.4, 0.4, num_points), np.full(num_points, 1.0)],
+        axis=1,
+    )
     side = rng.random(num_points) < 0.3
     points[side, 0] = 0.3
     points[side, 2] = rng.uniform(1.0, 1.4, side.sum())
@@ -73,8 +75,12 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=15, help="timed runs at batch 1")
     parser.add_argument("--batch16-runs", type=int, default=3, help="timed runs at batch 16")
-    parser.add_argument("--threads", type=int, default=len(os.sched_getaffinity(0)),
-                        help="torch intra-op threads (default: the cores available)")
+    parser.add_argument(
+        "--threads",
+        type=int,
+        default=len(os.sched_getaffinity(0)),
+        help="torch intra-op threads (default: the cores available)",
+    )
     parser.add_argument("--json", help="also write the numbers here")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
@@ -132,24 +138,41 @@ def main():
             rows.append((f"batch 1: geometry, 4 levels, {name}", *geometry_ms))
             rows.append((f"batch 1: forward, {name} geometry", *forward_ms))
 
-    print(f"PointScoreNet on CPU, 4096 points, torch threads = {args.threads}, "
-          f"median of {args.runs} runs (batch 16: {args.batch16_runs})")
+    print(
+        f"PointScoreNet on CPU, 4096 points, torch threads = {args.threads}, "
+        f"median of {args.runs} runs (batch 16: {args.batch16_runs})"
+    )
     print(f"{'':46s} {'wall ms':>9s} {'CPU ms':>9s}")
     for name, wall_ms, cpu_ms in rows:
         print(f"{name:46s} {wall_ms:9.1f} {cpu_ms:9.1f}")
-    print(f"ball query speed-up over the naive per-centre loop: {naive_ms[0] / ours[0]:.1f}x wall, "
-          f"{naive_ms[1] / ours[1]:.1f}x CPU")
+    print(
+        f"ball query speed-up over the naive per-centre loop: {naive_ms[0] / ours[0]:.1f}x wall, "
+        f"{naive_ms[1] / ours[1]:.1f}x CPU"
+    )
     if len(implementations) == 2:
         numpy_ms, compiled_ms = implementations["NumPy"][0], implementations["compiled"][0]
-        print(f"geometry speed-up of the compiled loops over NumPy: {numpy_ms[0] / compiled_ms[0]:.1f}x wall, "
-              f"{numpy_ms[1] / compiled_ms[1]:.1f}x CPU")
+        print(
+            f"geometry speed-up of the compiled loops over NumPy: {numpy_ms[0] / compiled_ms[0]:.1f}x wall, "
+            f"{numpy_ms[1] / compiled_ms[1]:.1f}x CPU"
+        )
     target = "met" if rows[0][1] <= 60.0 else "not met"
     print(f"target <= 60 ms wall at batch 1: {target} ({rows[0][1]:.1f} ms)")
     if args.json:
         results = {"threads": args.threads, "runs": args.runs, "batch16_runs": args.batch16_runs}
-        for key, (_, wall_ms, cpu_ms) in zip(("forward_batch1", "forward_batch16", "per_cloud_batch16", "fps",
-                                               "ball_query_three_nn", "learned_layers", "ball_query",
-                                               "naive_ball_query"), rows[:num_part_rows], strict=True):
+        for key, (_, wall_ms, cpu_ms) in zip(
+            (
+                "forward_batch1",
+                "forward_batch16",
+                "per_cloud_batch16",
+                "fps",
+                "ball_query_three_nn",
+                "learned_layers",
+                "ball_query",
+                "naive_ball_query",
+            ),
+            rows[:num_part_rows],
+            strict=True,
+        ):
             results[f"{key}_wall_ms"], results[f"{key}_cpu_ms"] = wall_ms, cpu_ms
         for name, (geometry_ms, forward_ms) in implementations.items():
             key = name.lower()

@@ -48,7 +48,7 @@ def main() -> None:
     station.GetInputPort(f"{GRIPPER}.command").FixValue(context, [0.085])
     bare_wall = _timed_advance(Simulator(station, context), args.duration)
 
-    print(f"| measure | value |\n|---|---|")
+    print("| measure | value |\n|---|---|")
     print(f"| diagram build time | {build:.2f} s |")
     print(f"| hold still {args.duration:g} s: wall time | {wall:.2f} s |")
     print(f"| hold still: real-time factor | {args.duration / wall:.2f} |")
@@ -56,9 +56,18 @@ def main() -> None:
     print(f"| full diagram / bare plant wall time | {wall / bare_wall:.2f} |")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"duration": args.duration, "build_time": build, "wall_time": wall,
-                       "realtime_factor": args.duration / wall, "bare_wall_time": bare_wall,
-                       "bare_realtime_factor": args.duration / bare_wall}, f, indent=2)
+            json.dump(
+                {
+                    "duration": args.duration,
+                    "build_time": build,
+                    "wall_time": wall,
+                    "realtime_factor": args.duration / wall,
+                    "bare_wall_time": bare_wall,
+                    "bare_realtime_factor": args.duration / bare_wall,
+                },
+                f,
+                indent=2,
+            )
 
 
 if __name__ == "__main__":

@@ -29,12 +29,18 @@ def main() -> None:
     parser.add_argument("--pairs", action="store_true")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
-    speed = measure_training_speed(args.batch_size, args.num_points, args.steps, args.device, pairs=args.pairs)
+    speed = measure_training_speed(
+        args.batch_size, args.num_points, args.steps, args.device, pairs=args.pairs
+    )
     what = "view pairs" if args.pairs else "clouds"
-    print(f"device {args.device}, {torch.get_num_threads()} threads, batch {args.batch_size} {what} of "
-          f"{args.num_points} points, {args.steps} timed steps")
-    print(f"  {speed['samples_per_s']:.3f} samples/s wall  ({speed['seconds_per_step']:.1f} s per step, "
-          f"{3600 * speed['samples_per_s']:.0f} samples per hour)")
+    print(
+        f"device {args.device}, {torch.get_num_threads()} threads, batch {args.batch_size} {what} of "
+        f"{args.num_points} points, {args.steps} timed steps"
+    )
+    print(
+        f"  {speed['samples_per_s']:.3f} samples/s wall  ({speed['seconds_per_step']:.1f} s per step, "
+        f"{3600 * speed['samples_per_s']:.0f} samples per hour)"
+    )
     print(f"  {speed['samples_per_cpu_s']:.3f} samples per CPU-second")
 
 

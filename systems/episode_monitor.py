@@ -46,9 +46,15 @@ class EpisodeRecord:
 
 
 class EpisodeMonitor(LeafSystem):
-    def __init__(self, parts: list[PartInfo], gripper_body_indices: list[int],
-                 robot_body_indices: list[int], fixed_object_body_indices: list[int], target_part: str = "",
-                 period: float = 0.01):
+    def __init__(
+        self,
+        parts: list[PartInfo],
+        gripper_body_indices: list[int],
+        robot_body_indices: list[int],
+        fixed_object_body_indices: list[int],
+        target_part: str = "",
+        period: float = 0.01,
+    ):
         LeafSystem.__init__(self)
         self._parts = {part.body_index: part for part in parts}
         self._gripper = set(int(i) for i in gripper_body_indices)
@@ -56,13 +62,17 @@ class EpisodeMonitor(LeafSystem):
         self._fixed = set(int(i) for i in fixed_object_body_indices)
         self._requested_target = target_part
         self._period = period
-        self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))
+        self._contacts = self.DeclareAbstractInputPort(
+            "contact_results", AbstractValue.Make(ContactResults())
+        )
         nq = len(parts)
         self._object_state = self.DeclareVectorInputPort("object.state", 2 * nq) if nq else None
         self._phase = self.DeclareVectorInputPort("phase", 1)
         self._record_index = self.DeclareAbstractState(AbstractValue.Make(EpisodeRecord()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
-        self.DeclareAbstractOutputPort("record", lambda: AbstractValue.Make(EpisodeRecord()), self._calc_record)
+        self.DeclareAbstractOutputPort(
+            "record", lambda: AbstractValue.Make(EpisodeRecord()), self._calc_record
+        )
 
     def _touched(self, contacts: ContactResults) -> tuple[set, bool, float]:
         """Movable part bodies touched by the pads, whether the robot touches a fixed part, depth."""
@@ -95,7 +105,9 @@ class EpisodeMonitor(LeafSystem):
         target = next((p for p in self._parts.values() if p.link == record.target_part), None)
         if phase == Phase.ACTUATE and target is not None:
             record.q_target_now = float(q_object[target.position_index])
-            record.max_target_displacement = max(record.max_target_displacement, abs(record.q_target_now - record.q_target_start))
+            record.max_target_displacement = max(
+                record.max_target_displacement, abs(record.q_target_now - record.q_target_start)
+            )
             record.contact_samples += 1
             if target.body_index in touched:
                 record.current_gap = 0.0

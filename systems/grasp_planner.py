@@ -96,8 +96,14 @@ def min_jerk(tau: float) -> tuple[float, float]:
 
 
 class GraspPlanner(LeafSystem):
-    def __init__(self, controller_plant: MultibodyPlant, home_posture: np.ndarray, params: PlannerParams = PlannerParams(),
-                 collision_checker=None, ik_nominal_posture: np.ndarray = np.asarray(PANDA_HOME_POSITIONS)):
+    def __init__(
+        self,
+        controller_plant: MultibodyPlant,
+        home_posture: np.ndarray,
+        params: PlannerParams = PlannerParams(),
+        collision_checker=None,
+        ik_nominal_posture: np.ndarray = np.asarray(PANDA_HOME_POSITIONS),
+    ):
         """`home_posture` is held while perceiving; IK prefers solutions near `ik_nominal_posture`.
         `collision_checker`, if given, has `in_collision(q)` and `path_in_collision(q0, q1)`
         (e.g. aograsp_drake.collision_check.EnvironmentCollisionChecker)."""
@@ -116,13 +122,20 @@ class GraspPlanner(LeafSystem):
         self._gripper_state = self.DeclareVectorInputPort("gripper.state", 4)
         self._state_index = self.DeclareAbstractState(AbstractValue.Make(PlanState()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(params.update_period, 0.0, self._update)
-        self.DeclareAbstractOutputPort("command", lambda: AbstractValue.Make(TaskSpaceCommand()), self._calc_command)
+        self.DeclareAbstractOutputPort(
+            "command", lambda: AbstractValue.Make(TaskSpaceCommand()), self._calc_command
+        )
         # These depend on the plan alone: cached until the next update changes it.
         plan_ticket = {self.abstract_state_ticket(self._state_index)}
-        self.DeclareVectorOutputPort("gripper_command", 1, self._calc_gripper_command, prerequisites_of_calc=plan_ticket)
+        self.DeclareVectorOutputPort(
+            "gripper_command", 1, self._calc_gripper_command, prerequisites_of_calc=plan_ticket
+        )
         self.DeclareVectorOutputPort("phase", 1, self._calc_phase, prerequisites_of_calc=plan_ticket)
         self.DeclareAbstractOutputPort(
-            "plan", lambda: AbstractValue.Make(PlanState()), self._calc_plan, prerequisites_of_calc=plan_ticket
+            "plan",
+            lambda: AbstractValue.Make(PlanState()),
+            self._calc_plan,
+            prerequisites_of_calc=plan_ticket,
         )
 
     # ---- kinematics on the controller plant ----------------------------------------------
@@ -144,9 +157,15 @@ class GraspPlanner(LeafSystem):
         ik = InverseKinematics(self._plant)
         q = ik.q()
         tol = np.full(3, p.ik_position_tolerance)
-        ik.AddPositionConstraint(self._tcp, np.zeros(3), self._world, X_WG.translation() - tol, X_WG.translation() + tol)
+        ik.AddPositionConstraint(
+            self._tcp, np.zeros(3), self._world, X_WG.translation() - tol, X_WG.translation() + tol
+        )
         ik.AddOrientationConstraint(
-            self._world, X_WG.rotation(), self._tcp, RotationMatrix(), np.deg2rad(p.ik_orientation_tolerance_deg)
+            self._world,
+            X_WG.rotation(),
+            self._tcp,
+            RotationMatrix(),
+            np.deg2rad(p.ik_orientation_tolerance_deg),
         )
         prog = ik.get_mutable_prog()
         prog.AddQuadraticErrorCost(np.eye(len(q)), self._ik_nominal, q)
@@ -154,7 +173,9 @@ class GraspPlanner(LeafSystem):
         result = Solve(prog)
         return result.GetSolution(q) if result.is_success() else None
 
-    def plan_grasp(self, proposal, q_now: np.ndarray) -> tuple[RigidTransform, np.ndarray, np.ndarray, np.ndarray] | str:
+    def plan_grasp(
+        self, proposal, q_now: np.ndarray
+    ) -> tuple[RigidTransform, np.ndarray, np.ndarray, np.ndarray] | str:
         """IK for the pre-grasp and grasp poses; the grasp flipped 180° about the approach
         (the same parallel-jaw grasp) is tried too. Returns the plan or why it is infeasible."""
         standoff = RigidTransform([0.0, 0.0, -self._params.pregrasp_standoff])
@@ -171,7 +192,9 @@ class GraspPlanner(LeafSystem):
             if q_grasp is None:
                 continue
             checker = self._collision_checker
-            if checker is not None and (checker.in_collision(q_pregrasp) or checker.path_in_collision(q_pregrasp, q_grasp)):
+            if checker is not None and (
+                checker.in_collision(q_pregrasp) or checker.path_in_collision(q_pregrasp, q_grasp)
+            ):
                 reason = "collision"
                 continue
             return X_WG, np.asarray(direction_G, float), q_pregrasp, q_grasp
@@ -234,7 +257,9 @@ class GraspPlanner(LeafSystem):
             plan.X_WPregrasp = plan.X_WG @ RigidTransform([0.0, 0.0, -self._params.pregrasp_standoff])
             plan.proposal_index = index
             largest_joint_move = float(np.max(np.abs(plan.q_pregrasp - q)))
-            plan.move_time = max(self._params.min_move_time, largest_joint_move / self._params.max_joint_speed)
+            plan.move_time = max(
+                self._params.min_move_time, largest_joint_move / self._params.max_joint_speed
+            )
             if plan.skipped:
                 _logger.info("planner: skipped %d proposals (%s)", len(plan.skipped), plan.skipped)
             return
@@ -294,4 +319,6 @@ class GraspPlanner(LeafSystem):
         weights = np.abs(plan.direction_G) / max(np.linalg.norm(plan.direction_G), 1e-9)
         damping_G[3:] += (p.pull_damping - p.compliant_damping) * weights
         V_WD = np.concatenate([np.zeros(3), speed * direction_W])
-        return TaskSpaceCommand(X_WD=X_WG, V_WD=V_WD, stiffness_G=np.zeros(6), damping_G=damping_G, posture=q_now)
+        return TaskSpaceCommand(
+            X_WD=X_WG, V_WD=V_WD, stiffness_G=np.zeros(6), damping_G=damping_G, posture=q_now
+        )

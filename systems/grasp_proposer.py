@@ -70,7 +70,10 @@ class GraspProposer(LeafSystem):
             "scores", lambda: AbstractValue.Make(np.zeros(0)), self._calc_scores, prerequisites_of_calc=ticket
         )
         self.DeclareAbstractOutputPort(
-            "grasp_proposals", lambda: AbstractValue.Make([]), self._calc_proposals, prerequisites_of_calc=ticket
+            "grasp_proposals",
+            lambda: AbstractValue.Make([]),
+            self._calc_proposals,
+            prerequisites_of_calc=ticket,
         )
 
     def _calc_result(self, context, value) -> None:
@@ -122,7 +125,14 @@ def _transform(X_WC: RigidTransform, points_C: np.ndarray) -> np.ndarray:
     return (X_WC.rotation().matrix() @ points_C.T).T + X_WC.translation()
 
 
-def _add_triad(meshcat: Meshcat, path: str, X_WG: RigidTransform, length: float = 0.06, radius: float = 0.003, opacity: float = 1.0):
+def _add_triad(
+    meshcat: Meshcat,
+    path: str,
+    X_WG: RigidTransform,
+    length: float = 0.06,
+    radius: float = 0.003,
+    opacity: float = 1.0,
+):
     """Three thin cylinders (x red, y green, z blue): Meshcat has no SetTriad."""
     from pydrake.geometry import Cylinder
     from pydrake.math import RollPitchYaw

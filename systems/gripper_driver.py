@@ -36,7 +36,10 @@ class GripperDriver(LeafSystem):
         self.DeclareVectorInputPort("opening", 1)
         # Depends only on the input, so Drake's cache recomputes it only when the command changes.
         self.DeclareVectorOutputPort(
-            "desired_state", 2, self._calc_desired_state, prerequisites_of_calc={self.all_input_ports_ticket()}
+            "desired_state",
+            2,
+            self._calc_desired_state,
+            prerequisites_of_calc={self.all_input_ports_ticket()},
         )
 
     def _calc_desired_state(self, context, output: BasicVector) -> None:

@@ -37,7 +37,9 @@ class TaskSpaceCommand:
 
     X_WD: RigidTransform = dc.field(default_factory=RigidTransform)
     V_WD: np.ndarray = dc.field(default_factory=lambda: np.zeros(6))  # Desired spatial velocity in W.
-    stiffness_G: np.ndarray = dc.field(default_factory=lambda: np.array([60.0, 60.0, 60.0, 1000.0, 1000.0, 1000.0]))
+    stiffness_G: np.ndarray = dc.field(
+        default_factory=lambda: np.array([60.0, 60.0, 60.0, 1000.0, 1000.0, 1000.0])
+    )
     damping_G: np.ndarray | None = None  # None: critically damped from the task-space inertia.
     wrench_G: np.ndarray = dc.field(default_factory=lambda: np.zeros(6))  # Feed-forward wrench in G.
     posture: np.ndarray | None = None  # Null-space joint target; None: the controller's default.
@@ -123,7 +125,9 @@ class OperationalSpaceController(LeafSystem):
         """The control law of the module docstring; the plant context must hold (q, v)."""
         plant, ctx, g = self._plant, self._plant_context, self._gains
         M = plant.CalcMassMatrix(ctx)
-        J_W = plant.CalcJacobianSpatialVelocity(ctx, JacobianWrtVariable.kV, self._tcp, np.zeros(3), self._world, self._world)
+        J_W = plant.CalcJacobianSpatialVelocity(
+            ctx, JacobianWrtVariable.kV, self._tcp, np.zeros(3), self._world, self._world
+        )
         X_WG = plant.CalcRelativeTransform(ctx, self._world, self._tcp)
         R_WG = X_WG.rotation().matrix()
         R6 = np.zeros((6, 6))
@@ -136,7 +140,11 @@ class OperationalSpaceController(LeafSystem):
 
         stiffness = np.asarray(command.stiffness_G, float)
         if command.damping_G is None:
-            damping = 2.0 * g.damping_ratio * np.sqrt(np.maximum(stiffness, 0.0) * np.maximum(np.diag(Lambda_G), 0.0))
+            damping = (
+                2.0
+                * g.damping_ratio
+                * np.sqrt(np.maximum(stiffness, 0.0) * np.maximum(np.diag(Lambda_G), 0.0))
+            )
             damping = np.maximum(damping, g.min_damping_G)
         else:
             damping = np.asarray(command.damping_G, float)
@@ -144,7 +152,11 @@ class OperationalSpaceController(LeafSystem):
         V_WG = J_W @ v
         V_G = R6.T @ V_WG
         V_des_G = R6.T @ np.asarray(command.V_WD, float)
-        F_G = stiffness * pose_error_G(X_WG, command.X_WD) + damping * (V_des_G - V_G) + np.asarray(command.wrench_G, float)
+        F_G = (
+            stiffness * pose_error_G(X_WG, command.X_WD)
+            + damping * (V_des_G - V_G)
+            + np.asarray(command.wrench_G, float)
+        )
         tau_task = J_W.T @ (R6 @ F_G)
 
         tau_bias = plant.CalcBiasTerm(ctx) - plant.CalcGravityGeneralizedForces(ctx)
@@ -160,4 +172,3 @@ class OperationalSpaceController(LeafSystem):
         below = np.maximum(self._q_lower + margin - q, 0.0)
         above = np.maximum(q - (self._q_upper - margin), 0.0)
         return self._gains.joint_limit_stiffness * (below - above)
-

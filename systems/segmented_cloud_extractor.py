@@ -97,12 +97,8 @@ class SegmentedCloudExtractor(LeafSystem):
         self._X_BC = RigidTransform() if X_BC is None else RigidTransform(X_BC)
         self._logged_warnings: set[str] = set()
 
-        self._depth_port = self.DeclareAbstractInputPort(
-            "depth_image", AbstractValue.Make(ImageDepth32F())
-        )
-        self._label_port = self.DeclareAbstractInputPort(
-            "label_image", AbstractValue.Make(ImageLabel16I())
-        )
+        self._depth_port = self.DeclareAbstractInputPort("depth_image", AbstractValue.Make(ImageDepth32F()))
+        self._label_port = self.DeclareAbstractInputPort("label_image", AbstractValue.Make(ImageLabel16I()))
         self._camera_pose_port = self.DeclareAbstractInputPort(
             "camera_pose", AbstractValue.Make(RigidTransform())
         )
@@ -110,9 +106,7 @@ class SegmentedCloudExtractor(LeafSystem):
         self._cloud_cache = self.DeclareCacheEntry(
             description="segmented cloud",
             value_producer=ValueProducer(
-                allocate=lambda: AbstractValue.Make(
-                    SegmentedCloud.empty("not computed yet")
-                ),
+                allocate=lambda: AbstractValue.Make(SegmentedCloud.empty("not computed yet")),
                 calc=self._calc_segmented_cloud,
             ),
             prerequisites_of_calc={self.all_input_ports_ticket()},
@@ -145,7 +139,7 @@ class SegmentedCloudExtractor(LeafSystem):
         )
 
     @staticmethod
-    def FromRgbdSensor(sensor, target_labels: list[int], **kwargs) -> "SegmentedCloudExtractor":
+    def FromRgbdSensor(sensor, target_labels: list[int], **kwargs) -> SegmentedCloudExtractor:
         """An extractor for `sensor` (a pydrake RgbdSensor): depth intrinsics and
         X_BD from its default depth camera. Raises if its color camera (which
         renders the labels) does not share the depth camera's pose and image
@@ -155,11 +149,14 @@ class SegmentedCloudExtractor(LeafSystem):
         X_BD = depth_core.sensor_pose_in_camera_body()
         X_BL = color_core.sensor_pose_in_camera_body()
         depth_info, label_info = depth_core.intrinsics(), color_core.intrinsics()
-        if not X_BD.IsNearlyEqualTo(X_BL, 1e-9) or not np.allclose(
-            depth_info.intrinsic_matrix(), label_info.intrinsic_matrix()
-        ) or (depth_info.width(), depth_info.height()) != (
-            label_info.width(),
-            label_info.height(),
+        if (
+            not X_BD.IsNearlyEqualTo(X_BL, 1e-9)
+            or not np.allclose(depth_info.intrinsic_matrix(), label_info.intrinsic_matrix())
+            or (depth_info.width(), depth_info.height())
+            != (
+                label_info.width(),
+                label_info.height(),
+            )
         ):
             raise ValueError(
                 "SegmentedCloudExtractor needs pixel-aligned depth and label images:"

@@ -18,7 +18,6 @@ from aograsp_drake.learning.checkpoint import (
 )
 from aograsp_drake.learning.pointscore_net import PointScoreNet
 
-
 pytestmark = pytest.mark.usefixtures("single_torch_thread")
 
 
@@ -91,8 +90,15 @@ def write(path: Path, obj) -> Path:
 
 
 def reference_conf(**overrides) -> argparse.Namespace:
-    fields = dict(pn_radius=[0.1, 0.2, 0.4, 0.8], pn_nsample=[32, 32, 32, 32], feat_dim=128, npoint=4096,
-                  frame="camera", dropout_p=0.3, lr=0.001)
+    fields = dict(
+        pn_radius=[0.1, 0.2, 0.4, 0.8],
+        pn_nsample=[32, 32, 32, 32],
+        feat_dim=128,
+        npoint=4096,
+        frame="camera",
+        dropout_p=0.3,
+        lr=0.001,
+    )
     fields.update(overrides)
     return argparse.Namespace(**fields)
 
@@ -159,7 +165,9 @@ def test_many_missing_keys_are_summarised(tmp_path):
 def test_wrong_shape_is_named(tmp_path):
     state = fake_published_state_dict()
     state["point_score.mlp1.weight"] = torch.zeros(64, 128)
-    with pytest.raises(CheckpointError, match=r"point_score\.mlp1\.weight: expected \(128, 128\), got \(64, 128\)"):
+    with pytest.raises(
+        CheckpointError, match=r"point_score\.mlp1\.weight: expected \(128, 128\), got \(64, 128\)"
+    ):
         load_pointscore_checkpoint(write(tmp_path / "shape.pth", state))
 
 

@@ -9,7 +9,10 @@ import numpy as np
 import pytest
 
 from aograsp_drake.datagen.heatmap import (
-    binary_labels, mutual_correspondences, pseudo_gt_heatmap, visible_grasps,
+    binary_labels,
+    mutual_correspondences,
+    pseudo_gt_heatmap,
+    visible_grasps,
 )
 from aograsp_drake.datagen.splits import SPLIT_SEED_START, check_categories, instance_seeds, split_of_seed
 from aograsp_drake.datagen.storage import npz_bytes, pack_ragged, read_shard, write_npz_atomic
@@ -40,7 +43,9 @@ def test_heatmap_normalised_by_the_labels_within_r_is_a_local_success_rate():
     # 2 * (1 - 0.03/0.04) = 0.5 over the 4 labels within r (the far one is among the k = 15
     # nearest but weighs 0 and is not counted): 0.125. The printed formula: 0.5 / 15.
     assert pseudo_gt_heatmap(point, grasps, success)[0] == pytest.approx(0.125, abs=1e-6)
-    assert pseudo_gt_heatmap(point, grasps, success, normalization="k")[0] == pytest.approx(0.5 / 15, abs=1e-6)
+    assert pseudo_gt_heatmap(point, grasps, success, normalization="k")[0] == pytest.approx(
+        0.5 / 15, abs=1e-6
+    )
     # Only the near positive within r: 0.5 / 1.
     assert pseudo_gt_heatmap(point, grasps[[0, 4]], success[[0, 4]])[0] == pytest.approx(0.5, abs=1e-6)
     with pytest.raises(ValueError, match="normalization"):
@@ -103,12 +108,18 @@ def test_mutual_correspondences_are_mutual_and_within_tolerance():
 
 
 def test_npz_is_byte_identical_and_round_trips(tmp_path):
-    arrays = dict(b=np.arange(12, dtype=np.float32).reshape(3, 4), a=np.array("json text"),
-                  s=np.array(["x", "yz"]), e=np.zeros((0, 2), np.int16))
+    arrays = dict(
+        b=np.arange(12, dtype=np.float32).reshape(3, 4),
+        a=np.array("json text"),
+        s=np.array(["x", "yz"]),
+        e=np.zeros((0, 2), np.int16),
+    )
     first = npz_bytes(arrays)
     assert first == npz_bytes(dict(reversed(list(arrays.items()))))
     (tmp_path / "x.npz").write_bytes(first)
-    assert all(info.date_time == (1980, 1, 1, 0, 0, 0) for info in zipfile.ZipFile(tmp_path / "x.npz").infolist())
+    assert all(
+        info.date_time == (1980, 1, 1, 0, 0, 0) for info in zipfile.ZipFile(tmp_path / "x.npz").infolist()
+    )
     loaded = read_shard(tmp_path / "x.npz")
     assert loaded["a"].shape == () and str(loaded["a"]) == "json text"
     np.testing.assert_array_equal(loaded["b"], arrays["b"])
@@ -150,19 +161,32 @@ def test_relabel_rewrites_old_heatmaps_from_the_shard_and_then_skips(tmp_path):
     grasps = rng.uniform(-0.1, 0.4, (40, 3))
     success = rng.random(40) < 0.5
     old_info = dict(shard="s", datagen_version="1", heatmap=dict(k=15, normalization="k"))
-    arrays = dict(info=np.array(json.dumps(old_info)), X_WC=X_WC, points_C=points_C,
-                  heatmap=np.zeros((2, 64), np.float32), trial_point_O=grasps, trial_success=success)
+    arrays = dict(
+        info=np.array(json.dumps(old_info)),
+        X_WC=X_WC,
+        points_C=points_C,
+        heatmap=np.zeros((2, 64), np.float32),
+        trial_point_O=grasps,
+        trial_success=success,
+    )
     (tmp_path / "shards").mkdir()
     write_npz_atomic(tmp_path / "shards" / "s.npz", arrays)
-    write_json_atomic(tmp_path / "manifest.json", dict(datagen_version="1", shards=[dict(shard="s", file="shards/s.npz")]))
+    write_json_atomic(
+        tmp_path / "manifest.json", dict(datagen_version="1", shards=[dict(shard="s", file="shards/s.npz")])
+    )
 
     assert relabel(tmp_path, show_progress=False) == 1
     shard = read_shard(tmp_path / "shards" / "s.npz")
     points_W = np.einsum("vij,vnj->vni", X_WC[:, :3, :3], points_C.astype(np.float64)) + X_WC[:, None, :3, 3]
     for view in range(2):
-        np.testing.assert_allclose(shard["heatmap"][view], pseudo_gt_heatmap(points_W[view], grasps, success), atol=1e-6)
+        np.testing.assert_allclose(
+            shard["heatmap"][view], pseudo_gt_heatmap(points_W[view], grasps, success), atol=1e-6
+        )
     np.testing.assert_array_equal(shard["points_C"], points_C)
-    assert shard_info(shard)["heatmap"] == heatmap_parameters() and shard_info(shard)["datagen_version"] == DATAGEN_VERSION
+    assert (
+        shard_info(shard)["heatmap"] == heatmap_parameters()
+        and shard_info(shard)["datagen_version"] == DATAGEN_VERSION
+    )
     manifest = json.loads((tmp_path / "manifest.json").read_text())
     assert manifest["datagen_version"] == DATAGEN_VERSION and manifest["heatmap"] == heatmap_parameters()
     assert relabel(tmp_path, show_progress=False) == 0  # resumable: nothing left to do

@@ -18,8 +18,13 @@ NUM_POINTS = 4096
 
 
 def _run_config(units):
-    return dict(split=units[0].split, categories=sorted({u.category for u in units}), seed=units[0].seed,
-                views=dc.asdict(units[0].views), trials_per_state=units[0].num_trials)
+    return dict(
+        split=units[0].split,
+        categories=sorted({u.category for u in units}),
+        seed=units[0].seed,
+        views=dc.asdict(units[0].views),
+        trials_per_state=units[0].num_trials,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +41,9 @@ def test_every_category_has_open_state_positives(small_run):
     assert len(manifest["shards"]) == len(units) == 10
     assert manifest["splits"]["train"]["complete"]
     for category in TRAIN_CATEGORIES:
-        open_positives = sum(s["positives"] for s in manifest["shards"] if s["category"] == category and s["state"] == "open")
+        open_positives = sum(
+            s["positives"] for s in manifest["shards"] if s["category"] == category and s["state"] == "open"
+        )
         assert open_positives >= 1, category
 
 
@@ -49,12 +56,21 @@ def test_shard_contents_are_consistent(small_run):
         assert info["shard"] == entry["shard"] and clouds == 2 and trials == 150
         assert shard["points_C"].shape == (clouds, NUM_POINTS, 3) and shard["points_C"].dtype == np.float32
         assert shard["X_WC"].shape == (clouds, 4, 4)
-        assert shard["trial_X_OG"].shape == (trials, 4, 4) and shard["trial_success"].sum() == entry["positives"]
-        assert set(shard["trial_outcome"]) <= {"success", "collision", "missed", "slipped", "not_actuated", "error"}
+        assert (
+            shard["trial_X_OG"].shape == (trials, 4, 4) and shard["trial_success"].sum() == entry["positives"]
+        )
+        assert set(shard["trial_outcome"]) <= {
+            "success",
+            "collision",
+            "missed",
+            "slipped",
+            "not_actuated",
+            "error",
+        }
         assert (shard["trial_part_link"][shard["trial_success"]] != "").all()  # a success always holds a part
         # Heatmaps in [0, 1]; binary positives are points near a positive grasp point, so the
         # heatmap is positive there.
-        assert (0 <= shard["heatmap"]).all() and (shard["heatmap"] <= 1).all()
+        assert (shard["heatmap"] >= 0).all() and (shard["heatmap"] <= 1).all()
         binary = shard["binary"].astype(bool)
         if binary.any():
             assert (shard["heatmap"][binary] > 0).mean() > 0.9
@@ -62,7 +78,7 @@ def test_shard_contents_are_consistent(small_run):
         for v in range(clouds):
             X_WC = shard["X_WC"][v]
             points_W = shard["points_C"][v] @ X_WC[:3, :3].T + X_WC[:3, 3]
-            visible = shard["visible_trials"][shard["visible_offsets"][v]:shard["visible_offsets"][v + 1]]
+            visible = shard["visible_trials"][shard["visible_offsets"][v] : shard["visible_offsets"][v + 1]]
             if len(visible):
                 nearest, _ = cKDTree(points_W).query(shard["trial_point_O"][visible])
                 assert nearest.max() <= 0.01 + 1e-6
@@ -77,13 +93,18 @@ def test_correspondences_are_the_same_world_points(small_run):
     for entry in manifest["shards"]:
         shard = read_shard(out / entry["file"])
         for j, (a, b) in enumerate(shard["pairs"]):
-            matches = shard["matches"][shard["match_offsets"][j]:shard["match_offsets"][j + 1]].astype(int)
+            matches = shard["matches"][shard["match_offsets"][j] : shard["match_offsets"][j + 1]].astype(int)
             X_a, X_b = shard["X_WC"][a], shard["X_WC"][b]
             p_a = shard["points_C"][a][matches[:, 0]] @ X_a[:3, :3].T + X_a[:3, 3]
             p_b = shard["points_C"][b][matches[:, 1]] @ X_b[:3, :3].T + X_b[:3, 3]
             assert np.linalg.norm(p_a - p_b, axis=1).max() <= 0.005 + 1e-6
             # The two views really differ: the same points have different camera coordinates.
-            assert np.linalg.norm(shard["points_C"][a][matches[:, 0]] - shard["points_C"][b][matches[:, 1]], axis=1).mean() > 0.02
+            assert (
+                np.linalg.norm(
+                    shard["points_C"][a][matches[:, 0]] - shard["points_C"][b][matches[:, 1]], axis=1
+                ).mean()
+                > 0.02
+            )
             checked += len(matches)
     assert checked > 1000
 
@@ -129,12 +150,15 @@ def test_dataset_items_have_the_documented_shapes(small_run):
 
 
 def _hashes(out, units):
-    return {u.shard_name: hashlib.sha256(shard_path(out, u.shard_name).read_bytes()).hexdigest() for u in units}
+    return {
+        u.shard_name: hashlib.sha256(shard_path(out, u.shard_name).read_bytes()).hexdigest() for u in units
+    }
 
 
 def test_interrupted_run_resumes_to_identical_files(tmp_path):
     """Uninterrupted vs. killed after half of the shards (with a half-written temp file and a
     partial manifest left behind) and re-run: same shard bytes, same manifest."""
+
     def units_in(out):
         return plan_units(out, "train", ["Box", "Safe"], 1, num_states=2, num_views=2, num_trials=40, seed=3)
 
@@ -145,7 +169,9 @@ def test_interrupted_run_resumes_to_identical_files(tmp_path):
     resumed_units = units_in(resumed)
     for unit in resumed_units[:2]:
         run_work_unit(unit)
-    write_json_atomic(resumed / MANIFEST_NAME, build_manifest(resumed, resumed_units, _run_config(resumed_units)))
+    write_json_atomic(
+        resumed / MANIFEST_NAME, build_manifest(resumed, resumed_units, _run_config(resumed_units))
+    )
     assert not json.loads((resumed / MANIFEST_NAME).read_text())["splits"]["train"]["complete"]
     (resumed / "shards" / "Safe_0_s00.npz.tmp-killed").write_bytes(b"half a shard")
     manifest = generate(resumed_units, _run_config(resumed_units), workers=0, show_progress=False)
@@ -172,11 +198,17 @@ def test_generating_a_split_category_by_category_keeps_every_shard_listed(tmp_pa
 @pytest.mark.slow  # Ray's start-up: ~1-2 min on a busy 2-core machine
 def test_ray_backend_runs_the_same_work_function(tmp_path):
     ray = pytest.importorskip("ray")
-    units = plan_units(tmp_path / "ray", "train", ["Safe"], 1, num_states=1, num_views=2, num_trials=20, seed=5)
-    local_units = plan_units(tmp_path / "local", "train", ["Safe"], 1, num_states=1, num_views=2, num_trials=20, seed=5)
+    units = plan_units(
+        tmp_path / "ray", "train", ["Safe"], 1, num_states=1, num_views=2, num_trials=20, seed=5
+    )
+    local_units = plan_units(
+        tmp_path / "local", "train", ["Safe"], 1, num_states=1, num_views=2, num_trials=20, seed=5
+    )
     try:
         generate(units, _run_config(units), workers=2, backend="ray", show_progress=False)
     finally:
         ray.shutdown()
     generate(local_units, _run_config(local_units), workers=0, show_progress=False)
-    assert list(_hashes(tmp_path / "ray", units).values()) == list(_hashes(tmp_path / "local", local_units).values())
+    assert list(_hashes(tmp_path / "ray", units).values()) == list(
+        _hashes(tmp_path / "local", local_units).values()
+    )

@@ -9,7 +9,7 @@ import pytest
 from pydrake.math import RigidTransform, RotationMatrix
 
 from aograsp_drake.episode import run_episode
-from aograsp_drake.floating_gripper import handle_grasp, joint_motion
+from aograsp_drake.floating_gripper import handle_grasp
 from aograsp_drake.objects import resolve_object
 from aograsp_drake.scenario import Scenario, make_transform
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal

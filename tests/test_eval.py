@@ -5,11 +5,11 @@ import csv
 import json
 
 import pytest
+from conftest import REPO_ROOT
 
 from aograsp_drake.eval.policies import PolicyError, parse_policies
 from aograsp_drake.eval.report import build_report, tally
 from aograsp_drake.eval.stats import rate_cell, wilson_interval
-from conftest import REPO_ROOT
 
 
 def test_wilson_interval_matches_hand_computed_values():
@@ -32,7 +32,9 @@ def test_policy_specs_name_each_checkpoint(tmp_path):
     (tmp_path / "b.pt").write_bytes(b"b")
     specs = parse_policies("rigid,random", [str(tmp_path / "run_a"), str(tmp_path / "b.pt")])
     assert [s.label for s in specs] == ["aograsp:run_a", "aograsp:b", "rigid", "random"]
-    assert specs[0].checkpoint.endswith("best.pt") and specs[0].checkpoint_sha256 != specs[1].checkpoint_sha256
+    assert (
+        specs[0].checkpoint.endswith("best.pt") and specs[0].checkpoint_sha256 != specs[1].checkpoint_sha256
+    )
     with pytest.raises(PolicyError, match="unknown cgn"):
         parse_policies("rigid,cgn")
     with pytest.raises(PolicyError, match="no such checkpoint"):
@@ -44,18 +46,32 @@ def test_policy_specs_name_each_checkpoint(tmp_path):
 
 
 def _sim_record(policy, split, state, success, outcome="collision", category="Box"):
-    return dict(protocol="sim", policy=policy, split=split, state=state, category=category, success=success,
-                outcome="success" if success else outcome)
+    return dict(
+        protocol="sim",
+        policy=policy,
+        split=split,
+        state=state,
+        category=category,
+        success=success,
+        outcome="success" if success else outcome,
+    )
 
 
 def test_sim_report_counts_every_episode_in_its_cells():
-    records = ([_sim_record("aograsp", "val", "closed", True)] * 3 + [_sim_record("aograsp", "val", "closed", False)]
-               + [_sim_record("aograsp", "test", "open", True, category="Oven")]
-               + [_sim_record("rigid", "val", "closed", True)] + [_sim_record("rigid", "val", "closed", False)] * 3
-               + [_sim_record("rigid", "test", "open", False, "missed", category="Oven")])
+    records = (
+        [_sim_record("aograsp", "val", "closed", True)] * 3
+        + [_sim_record("aograsp", "val", "closed", False)]
+        + [_sim_record("aograsp", "test", "open", True, category="Oven")]
+        + [_sim_record("rigid", "val", "closed", True)]
+        + [_sim_record("rigid", "val", "closed", False)] * 3
+        + [_sim_record("rigid", "test", "open", False, "missed", category="Oven")]
+    )
     markdown, table = build_report("sim", records, "t")
     rows = {(r["table"], r["policy"], r["group"]): r for r in csv.DictReader(table.splitlines())}
-    assert rows[("table_ii", "aograsp", "all")]["n"] == "5" and rows[("table_ii", "aograsp", "all")]["successes"] == "4"
+    assert (
+        rows[("table_ii", "aograsp", "all")]["n"] == "5"
+        and rows[("table_ii", "aograsp", "all")]["successes"] == "4"
+    )
     assert rows[("table_ii", "aograsp", "train cat. closed")]["n"] == "4"
     assert rows[("table_ii", "rigid", "test cat. open")]["successes"] == "0"
     assert "| aograsp | 80.0 [37.6, 96.4] (4/5) |" in markdown
@@ -69,8 +85,9 @@ def tiny_dataset(tmp_path_factory):
     from aograsp_drake.datagen.run import generate, plan_units
 
     root = tmp_path_factory.mktemp("data")
-    units = (plan_units(root, "val", ["Box"], 1, num_states=2, num_views=2, num_trials=30, seed=0)
-             + plan_units(root, "test", ["Oven"], 1, num_states=1, num_views=2, num_trials=30, seed=0))
+    units = plan_units(
+        root, "val", ["Box"], 1, num_states=2, num_views=2, num_trials=30, seed=0
+    ) + plan_units(root, "test", ["Oven"], 1, num_states=1, num_views=2, num_trials=30, seed=0)
     for split in ("val", "test"):
         chosen = [u for u in units if u.split == split]
         generate(chosen, {"test": True}, workers=0, show_progress=False)
@@ -87,16 +104,32 @@ def test_quick_sim_evaluation_tables_count_the_episodes_and_resume_identically(t
 
     data = tiny_dataset
     out = tmp_path / "sim"
+
     def sim_args(out):
-        return ["sim", "--data", str(data), "--policies", "rigid,random", "--quick", "--out", str(out),
-                "--workers", "0", "--no-progress"]
+        return [
+            "sim",
+            "--data",
+            str(data),
+            "--policies",
+            "rigid,random",
+            "--quick",
+            "--out",
+            str(out),
+            "--workers",
+            "0",
+            "--no-progress",
+        ]
 
     args = sim_args(out)
     assert main(args) == 0
     episodes = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
     # 3 states (val closed + open, test closed) x 2 clouds x 2 policies.
     assert len(episodes) == 12
-    totals = {r["policy"]: int(r["n"]) for r in _rows(out / "tables.csv") if r["table"] == "table_ii" and r["group"] == "all"}
+    totals = {
+        r["policy"]: int(r["n"])
+        for r in _rows(out / "tables.csv")
+        if r["table"] == "table_ii" and r["group"] == "all"
+    }
     assert totals == {"rigid": 6, "random": 6}
     assert (out / "success.png").stat().st_size > 1000 and "Table II" in (out / "report.md").read_text()
     first = (out / "tables.csv").read_bytes()
@@ -115,10 +148,18 @@ def test_point_metrics_split_each_held_out_split_by_state(tmp_path, tiny_dataset
     checkpoint = tmp_path / "random.pt"
     save_pointscore_checkpoint(PointScoreNet(), checkpoint, {"note": "random init"})
     out = tmp_path / "points"
-    assert main(["points", "--data", str(tiny_dataset), "--checkpoint", str(checkpoint), "--out", str(out)]) == 0
+    assert (
+        main(["points", "--data", str(tiny_dataset), "--checkpoint", str(checkpoint), "--out", str(out)]) == 0
+    )
     rows = {(r["split"], r["state"]): r for r in _rows(out / "tables.csv")}
     # val: one closed and one open state of 2 clouds each; test: one closed state.
-    assert set(rows) == {("val", "all"), ("val", "closed"), ("val", "open"), ("test", "all"), ("test", "closed")}
+    assert set(rows) == {
+        ("val", "all"),
+        ("val", "closed"),
+        ("val", "open"),
+        ("test", "all"),
+        ("test", "closed"),
+    }
     assert [int(rows["val", s]["clouds"]) for s in ("all", "closed", "open")] == [4, 2, 2]
     # The per-state rows partition the same clouds: their top-1 hits add up to the split's.
     hits = {key: float(r["top1_positive_rate"]) * int(r["clouds"]) for key, r in rows.items()}
@@ -128,8 +169,9 @@ def test_point_metrics_split_each_held_out_split_by_state(tmp_path, tiny_dataset
     # One operating point per checkpoint: val's best-F threshold, on every split and state.
     thresholds = {r["calibrated_threshold"] for r in rows.values()}
     assert thresholds == {rows["val", "all"]["best_threshold"]}
-    assert float(rows["val", "all"]["calibrated_fscore"]) == pytest.approx(float(rows["val", "all"]["best_fscore"]),
-                                                                          nan_ok=True)  # NaN: val has no positive
+    assert float(rows["val", "all"]["calibrated_fscore"]) == pytest.approx(
+        float(rows["val", "all"]["best_fscore"]), nan_ok=True
+    )  # NaN: val has no positive
     assert "F % at val's threshold" in (out / "report.md").read_text()
 
 
@@ -137,12 +179,34 @@ def test_realworld_evaluation_runs_suite_scenes_with_the_arm(tmp_path):
     from aograsp_drake.eval.__main__ import main
 
     out = tmp_path / "rw"
-    assert main(["realworld", "--policies", "rigid,random", "--quick", "--max-jobs", "2", "--replays", "0",
-                 "--out", str(out), "--workers", "0", "--no-progress"]) == 0
+    assert (
+        main(
+            [
+                "realworld",
+                "--policies",
+                "rigid,random",
+                "--quick",
+                "--max-jobs",
+                "2",
+                "--replays",
+                "0",
+                "--out",
+                str(out),
+                "--workers",
+                "0",
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     episodes = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
     assert [e["policy"] for e in episodes] == ["rigid", "random"]
     assert all(e["scene"] == "closed_cylindrical_0" and e["outcome"] for e in episodes)
-    totals = {r["policy"]: int(r["n"]) for r in _rows(out / "tables.csv") if r["table"] == "table_iii" and r["group"] == "all"}
+    totals = {
+        r["policy"]: int(r["n"])
+        for r in _rows(out / "tables.csv")
+        if r["table"] == "table_iii" and r["group"] == "all"
+    }
     assert totals == {"rigid": 1, "random": 1}
 
 
@@ -150,12 +214,34 @@ def test_another_arm_suite_runs_without_the_papers_table(tmp_path, capsys):
     from aograsp_drake.eval.__main__ import main
 
     out = tmp_path / "dev"
-    assert main(["realworld", "--suite", str(REPO_ROOT / "scenarios" / "procedural_val"), "--policies", "rigid",
-                 "--max-jobs", "1", "--replays", "0", "--out", str(out), "--workers", "0", "--no-progress"]) == 0
+    assert (
+        main(
+            [
+                "realworld",
+                "--suite",
+                str(REPO_ROOT / "scenarios" / "procedural_val"),
+                "--policies",
+                "rigid",
+                "--max-jobs",
+                "1",
+                "--replays",
+                "0",
+                "--out",
+                str(out),
+                "--workers",
+                "0",
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     episodes = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
     assert [(e["scene"], e["cell"]) for e in episodes] == [("closed_box_0", "category=Box")]
     report = (out / "report.md").read_text()
-    assert report.startswith("# Arm suite procedural_val: rigid") and "paper" not in report.split("## Outcomes")[0]
+    assert (
+        report.startswith("# Arm suite procedural_val: rigid")
+        and "paper" not in report.split("## Outcomes")[0]
+    )
     assert main(["realworld", "--suite", str(tmp_path / "nowhere"), "--out", str(out)]) == 2
     assert "suite.csv not found" in capsys.readouterr().err
 
@@ -163,10 +249,14 @@ def test_another_arm_suite_runs_without_the_papers_table(tmp_path, capsys):
 def test_replays_pick_the_first_successes_and_failures_of_each_policy(tmp_path):
     from aograsp_drake.eval.__main__ import _write_replays
 
-    records = [dict(policy="rigid", success=s, scene=f"s{i}", outcome="success" if s else "missed")
-               for i, s in enumerate([True, False, True, True, False])]
+    records = [
+        dict(policy="rigid", success=s, scene=f"s{i}", outcome="success" if s else "missed")
+        for i, s in enumerate([True, False, True, True, False])
+    ]
     written = []
-    replays = _write_replays(list(range(5)), records, tmp_path, 1, lambda job, path: written.append((job, path.name)))
+    replays = _write_replays(
+        list(range(5)), records, tmp_path, 1, lambda job, path: written.append((job, path.name))
+    )
     assert [job for job, _ in written] == [0, 1]
     assert list(replays.values()) == ["replays/rigid_success_s0.html", "replays/rigid_failure_s1.html"]
 
@@ -220,13 +310,29 @@ def test_only_the_oracles_jobs_depend_on_the_data_sets_heatmap_settings(tmp_path
     from aograsp_drake.eval.jobs import job_key
     from aograsp_drake.eval.sim import plan_sim_jobs
 
-    shard = dict(file="shards/Oven_1_s00.npz", split="test", category="Oven", instance="Oven:1", instance_seed=1,
-                 state="closed", state_index=0, clouds=20, unit_key="u")
+    shard = dict(
+        file="shards/Oven_1_s00.npz",
+        split="test",
+        category="Oven",
+        instance="Oven:1",
+        instance_seed=1,
+        state="closed",
+        state_index=0,
+        clouds=20,
+        unit_key="u",
+    )
     specs = parse_policies("rigid,oracle", allow_oracle=True)
     keys = []
     for normalization in ("k", "within_radius"):
-        write_json_atomic(tmp_path / "manifest.json", dict(datagen_version="2", heatmap=dict(normalization=normalization),
-                                                          shards=[shard]))
-        keys.append({job["policy"]["name"]: job_key(job) for job in plan_sim_jobs(tmp_path, specs, clouds_per_state=4)})
+        write_json_atomic(
+            tmp_path / "manifest.json",
+            dict(datagen_version="2", heatmap=dict(normalization=normalization), shards=[shard]),
+        )
+        keys.append(
+            {
+                job["policy"]["name"]: job_key(job)
+                for job in plan_sim_jobs(tmp_path, specs, clouds_per_state=4)
+            }
+        )
     assert keys[0]["rigid"] == keys[1]["rigid"]
     assert keys[0]["oracle"] != keys[1]["oracle"]

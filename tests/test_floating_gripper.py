@@ -171,7 +171,11 @@ def test_the_same_grasp_gives_the_same_result(cabinet, cabinet_lab):
     first, again = cabinet_lab.run_trials([X_OG, X_OG])
     fresh = FloatingGripperLab(cabinet).run_trial(X_OG)
     for other in (again, fresh):
-        assert (other.outcome, other.part_link, other.sim_time) == (first.outcome, first.part_link, first.sim_time)
+        assert (other.outcome, other.part_link, other.sim_time) == (
+            first.outcome,
+            first.part_link,
+            first.sim_time,
+        )
         assert other.joint_displacement == first.joint_displacement
     assert first.outcome == SUCCESS
 
@@ -180,7 +184,10 @@ def test_skipping_the_free_stroke_keeps_the_label(cabinet):
     _, _, handle = _door(cabinet)
     full = FloatingGripperLab(cabinet, config=FloatingGripperConfig(skip_free_stroke=False))
     skipped = FloatingGripperLab(cabinet)
-    result_full, result_skipped = full.run_trial(handle_grasp(handle)), skipped.run_trial(handle_grasp(handle))
+    result_full, result_skipped = (
+        full.run_trial(handle_grasp(handle)),
+        skipped.run_trial(handle_grasp(handle)),
+    )
     assert result_full.outcome == result_skipped.outcome == SUCCESS
     assert abs(result_full.joint_displacement - result_skipped.joint_displacement) < math.radians(2.0)
     # The skipped stroke (~33 mm at 0.15 m/s) is simulated time saved.

@@ -29,8 +29,7 @@ def _perturbed_normals(rng, normals, sigma_deg):
 
 def _bar_candidates(cloud, end_clearance=0.01):
     along = (cloud.points_C - cloud.truth["bar_center_C"]) @ cloud.truth["bar_axis_C"]
-    return np.flatnonzero((cloud.labels == synthetic.BAR)
-                          & (np.abs(along) < BAR_LENGTH / 2 - end_clearance))
+    return np.flatnonzero((cloud.labels == synthetic.BAR) & (np.abs(along) < BAR_LENGTH / 2 - end_clearance))
 
 
 def _points_O(cloud):
@@ -64,8 +63,7 @@ def test_bar_closing_axis_is_across_the_bar(bar_scene):
     assert len(candidates) > 40
     grasps = compute_grasp_orientations(bar_scene.points_C, bar_scene.normals_C, candidates)
     # Across the bar = perpendicular to its axis.
-    off_perpendicular = 90.0 - _angle_to_axis_deg(grasps.closing_axis_C,
-                                                  bar_scene.truth["bar_axis_C"])
+    off_perpendicular = 90.0 - _angle_to_axis_deg(grasps.closing_axis_C, bar_scene.truth["bar_axis_C"])
     assert off_perpendicular.max() < 10.0
     assert np.median(off_perpendicular) < 4.0
     # The bar is 24 mm thick: that is the width the fingers close on.
@@ -79,8 +77,7 @@ def test_bar_closing_axis_with_sensor_noise(vertical):
     noisy = synthetic.door_with_bar_handle(rng, vertical=vertical, position_noise=0.001)
     normals_C = _perturbed_normals(rng, noisy.normals_C, sigma_deg=8.0)
     grasps = compute_grasp_orientations(noisy.points_C, normals_C, _bar_candidates(noisy))
-    off_perpendicular = 90.0 - _angle_to_axis_deg(grasps.closing_axis_C,
-                                                  noisy.truth["bar_axis_C"])
+    off_perpendicular = 90.0 - _angle_to_axis_deg(grasps.closing_axis_C, noisy.truth["bar_axis_C"])
     assert np.mean(off_perpendicular < 10.0) > 0.9
     assert np.median(off_perpendicular) < 4.0
 
@@ -90,12 +87,10 @@ def test_door_edge_closing_axis_is_across_the_thickness(edge_scene, face):
     candidates = _edge_candidates(edge_scene, face)
     assert len(candidates) > 20
     grasps = compute_grasp_orientations(edge_scene.points_C, edge_scene.normals_C, candidates)
-    off_thickness = _angle_to_axis_deg(grasps.closing_axis_C,
-                                       edge_scene.truth["thickness_axis_C"])
+    off_thickness = _angle_to_axis_deg(grasps.closing_axis_C, edge_scene.truth["thickness_axis_C"])
     assert off_thickness.max() < 10.0
     # Along the door plane, into the edge: the approach is perpendicular to the thickness.
-    assert np.all(_angle_to_axis_deg(grasps.approach_C, edge_scene.truth["thickness_axis_C"])
-                  > 80.0)
+    assert np.all(_angle_to_axis_deg(grasps.approach_C, edge_scene.truth["thickness_axis_C"]) > 80.0)
     assert np.median(grasps.width) == pytest.approx(0.02, abs=0.004)
     assert grasps.quality.min() > 0.5
 
@@ -111,18 +106,23 @@ def test_door_edge_with_sensor_noise():
 
 
 def test_rotations_are_proper_and_approach_goes_into_the_surface(bar_scene):
-    grasps = compute_grasp_orientations(bar_scene.points_C, bar_scene.normals_C,
-                                        np.arange(0, len(bar_scene.points_C), 11))
+    grasps = compute_grasp_orientations(
+        bar_scene.points_C, bar_scene.normals_C, np.arange(0, len(bar_scene.points_C), 11)
+    )
     R = grasps.R_CG
-    np.testing.assert_allclose(np.einsum("kji,kjl->kil", R, R), np.broadcast_to(np.eye(3), R.shape),
-                               atol=1e-9)
+    np.testing.assert_allclose(
+        np.einsum("kji,kjl->kil", R, R), np.broadcast_to(np.eye(3), R.shape), atol=1e-9
+    )
     np.testing.assert_allclose(np.linalg.det(R), 1.0, atol=1e-9)
     normals_C = bar_scene.normals_C[grasps.candidate_indices]
     # Never out of the surface (the 90-degree edge approach runs along it).
     assert np.all(np.einsum("kd,kd->k", grasps.approach_C, normals_C) < 1e-6)
     # On the bar's front (seen head-on) the plain normal approach pushes straight in.
-    bar_front = ((bar_scene.labels[grasps.candidate_indices] == synthetic.BAR)
-                 & (normals_C[:, 2] < -0.9) & (grasps.approach_kind == APPROACH_NORMAL))
+    bar_front = (
+        (bar_scene.labels[grasps.candidate_indices] == synthetic.BAR)
+        & (normals_C[:, 2] < -0.9)
+        & (grasps.approach_kind == APPROACH_NORMAL)
+    )
     assert bar_front.sum() >= 3
     assert np.all(np.einsum("kd,kd->k", grasps.approach_C[bar_front], normals_C[bar_front]) < -0.8)
 
@@ -131,17 +131,27 @@ def test_chosen_grasps_leave_the_fingers_and_palm_clear(bar_scene):
     """Independent check in G: no cloud point inside a finger or the palm housing."""
     candidates = _bar_candidates(bar_scene)
     grasps = compute_grasp_orientations(bar_scene.points_C, bar_scene.normals_C, candidates)
-    points_G = np.einsum("kji,knj->kni", grasps.R_CG,
-                         bar_scene.points_C[None, :, :] - grasps.p_CG[:, None, :])
+    points_G = np.einsum(
+        "kji,knj->kni", grasps.R_CG, bar_scene.points_C[None, :, :] - grasps.p_CG[:, None, :]
+    )
     x, y, z = np.abs(points_G[..., 0]), np.abs(points_G[..., 1]), points_G[..., 2]
     finger_half_width = max(gg.PAD_SIZE[0], gg.FINGER_SIZE[0]) / 2
     pad_face = gg.MAX_OPENING / 2
     finger_outer = pad_face + gg.PAD_SIZE[1] + gg.FINGER_SIZE[1]
     fingertip = gg.FINGER_Z_CENTER + gg.FINGER_SIZE[2] / 2
-    in_finger = ((x <= finger_half_width) & (y >= pad_face) & (y <= finger_outer)
-                 & (z >= gg.PALM_FACE_Z) & (z <= fingertip))
-    in_housing = ((x <= gg.HOUSING_SIZE[0] / 2) & (y <= gg.HOUSING_SIZE[1] / 2)
-                  & (z < gg.PALM_FACE_Z) & (z >= gg.PALM_FACE_Z - gg.HOUSING_SIZE[2]))
+    in_finger = (
+        (x <= finger_half_width)
+        & (y >= pad_face)
+        & (y <= finger_outer)
+        & (z >= gg.PALM_FACE_Z)
+        & (z <= fingertip)
+    )
+    in_housing = (
+        (x <= gg.HOUSING_SIZE[0] / 2)
+        & (y <= gg.HOUSING_SIZE[1] / 2)
+        & (z < gg.PALM_FACE_Z)
+        & (z >= gg.PALM_FACE_Z - gg.HOUSING_SIZE[2])
+    )
     assert not in_finger.any()
     assert not in_housing.any()
     assert np.all(grasps.collisions == 0)
@@ -153,9 +163,11 @@ def test_chosen_grasps_leave_the_fingers_and_palm_clear(bar_scene):
 def test_flat_middle_of_a_door_has_no_clear_grasp(bar_scene):
     offset = bar_scene.points_C[:, :2] - bar_scene.truth["bar_center_C"][:2]
     # Door points at least 8 cm from the handle and from the plate's free border.
-    door_middle = np.flatnonzero((bar_scene.labels == synthetic.DOOR)
-                                 & (np.abs(offset).max(axis=1) > 0.08)
-                                 & (np.abs(offset).max(axis=1) < 0.12))[::3]
+    door_middle = np.flatnonzero(
+        (bar_scene.labels == synthetic.DOOR)
+        & (np.abs(offset).max(axis=1) > 0.08)
+        & (np.abs(offset).max(axis=1) < 0.12)
+    )[::3]
     assert len(door_middle) > 50
     grasps = compute_grasp_orientations(bar_scene.points_C, bar_scene.normals_C, door_middle)
     assert np.mean(grasps.quality < 0.05) > 0.95
@@ -164,18 +176,17 @@ def test_flat_middle_of_a_door_has_no_clear_grasp(bar_scene):
 def test_tcp_sits_at_the_grasp_point_pushed_in_by_the_depth(bar_scene):
     candidates = _bar_candidates(bar_scene)[:20]
     params = OrientationParams(grasp_depth=0.01, center_between_pads=False)
-    grasps = compute_grasp_orientations(bar_scene.points_C, bar_scene.normals_C, candidates,
-                                        params)
-    np.testing.assert_allclose(grasps.p_CG,
-                               bar_scene.points_C[candidates] + 0.01 * grasps.approach_C,
-                               atol=1e-12)
+    grasps = compute_grasp_orientations(bar_scene.points_C, bar_scene.normals_C, candidates, params)
+    np.testing.assert_allclose(
+        grasps.p_CG, bar_scene.points_C[candidates] + 0.01 * grasps.approach_C, atol=1e-12
+    )
     # Centring moves the TCP only along the closing axis, by at most max_center_shift.
-    centred = compute_grasp_orientations(bar_scene.points_C, bar_scene.normals_C, candidates,
-                                         OrientationParams(grasp_depth=0.01))
+    centred = compute_grasp_orientations(
+        bar_scene.points_C, bar_scene.normals_C, candidates, OrientationParams(grasp_depth=0.01)
+    )
     shift_C = centred.p_CG - (bar_scene.points_C[candidates] + 0.01 * centred.approach_C)
     shift_along_y = np.einsum("kd,kd->k", shift_C, centred.closing_axis_C)
-    np.testing.assert_allclose(shift_C, shift_along_y[:, None] * centred.closing_axis_C,
-                               atol=1e-9)
+    np.testing.assert_allclose(shift_C, shift_along_y[:, None] * centred.closing_axis_C, atol=1e-9)
     assert np.all(np.abs(shift_along_y) <= OrientationParams().max_center_shift + 1e-9)
 
 
@@ -210,8 +221,7 @@ def test_bad_inputs_are_rejected_or_contained():
 
 
 @settings(max_examples=15, deadline=None)
-@given(seed=st.integers(0, 2**31 - 1), n_points=st.integers(1, 60),
-       spread=st.floats(0.005, 0.3))
+@given(seed=st.integers(0, 2**31 - 1), n_points=st.integers(1, 60), spread=st.floats(0.005, 0.3))
 @example(seed=2343, n_points=60, spread=0.0625)  # once gave columns of norm 1 - 1e-7 (float32 basis)
 def test_random_clouds_give_proper_frames(seed, n_points, spread):
     rng = np.random.default_rng(seed)
@@ -219,8 +229,9 @@ def test_random_clouds_give_proper_frames(seed, n_points, spread):
     normals_C = rng.normal(size=(n_points, 3))
     grasps = compute_grasp_orientations(points_C, normals_C)
     R = grasps.R_CG
-    np.testing.assert_allclose(np.einsum("kji,kjl->kil", R, R), np.broadcast_to(np.eye(3), R.shape),
-                               atol=1e-9)
+    np.testing.assert_allclose(
+        np.einsum("kji,kjl->kil", R, R), np.broadcast_to(np.eye(3), R.shape), atol=1e-9
+    )
     np.testing.assert_allclose(np.linalg.det(R), 1.0, atol=1e-9)
     assert np.all((grasps.quality >= 0.0) & (grasps.quality <= 1.0))
     assert np.all((grasps.width >= 0.0) & (grasps.width < gg.MAX_OPENING))

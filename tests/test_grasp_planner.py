@@ -15,7 +15,9 @@ from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
 @pytest.fixture(scope="module")
 def planner():
     scenario = Scenario()
-    return GraspPlanner(make_arm_controller_plant(scenario), np.asarray(scenario.robot.initial_positions)), scenario
+    return GraspPlanner(
+        make_arm_controller_plant(scenario), np.asarray(scenario.robot.initial_positions)
+    ), scenario
 
 
 def _proposal(p_WG, R_WG: RotationMatrix) -> WorldGraspProposal:
@@ -27,8 +29,6 @@ def _proposal(p_WG, R_WG: RotationMatrix) -> WorldGraspProposal:
         point_index=0,
         p_WPoint=np.asarray(p_WG, float),
     )
-
-
 
 
 def _run_perception(planner_and_scenario, proposals, scores):

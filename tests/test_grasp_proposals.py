@@ -8,12 +8,13 @@ from aograsp_drake.grasping import (
     RandomPointScorer,
     RigidGraspScorer,
     available_point_scorers,
+    baselines,
     grasp_poses_in_world,
     make_point_scorer,
     propose_grasps,
     register_point_scorer,
+    synthetic,
 )
-from aograsp_drake.grasping import baselines, synthetic
 
 
 @pytest.fixture(scope="module")
@@ -23,8 +24,9 @@ def bar_scene():
 
 @pytest.fixture(scope="module")
 def rigid_scores(bar_scene):
-    return make_point_scorer("rigid").score_points(bar_scene.points_C, bar_scene.normals_C,
-                                                   np.random.default_rng(0))
+    return make_point_scorer("rigid").score_points(
+        bar_scene.points_C, bar_scene.normals_C, np.random.default_rng(0)
+    )
 
 
 def _smooth_scores(cloud, center_C, length=0.05):
@@ -35,27 +37,27 @@ def _smooth_scores(cloud, center_C, length=0.05):
 def test_nms_spreads_proposals_and_top_k_is_respected(bar_scene):
     scores = _smooth_scores(bar_scene, bar_scene.truth["bar_center_C"], length=0.1)
     for top_k, nms_radius in [(10, 0.03), (5, 0.06), (3, 0.0)]:
-        proposals = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores,
-                                   top_k=top_k, nms_radius=nms_radius)
+        proposals = propose_grasps(
+            bar_scene.points_C, bar_scene.normals_C, scores, top_k=top_k, nms_radius=nms_radius
+        )
         assert len(proposals) == top_k
         positions = np.array([proposal.p_CG for proposal in proposals])
         distances = np.linalg.norm(positions[:, None] - positions[None], axis=-1)
         off_diagonal = distances[~np.eye(len(proposals), dtype=bool)]
         assert off_diagonal.min() >= nms_radius
     # Without NMS the smooth peak would put them all within a few mm of each other.
-    clustered = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=10,
-                               nms_radius=0.0)
+    clustered = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=10, nms_radius=0.0)
     spread = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=10)
-    assert (np.ptp([p.p_CG for p in spread], axis=0).max()
-            > np.ptp([p.p_CG for p in clustered], axis=0).max())
+    assert np.ptp([p.p_CG for p in spread], axis=0).max() > np.ptp([p.p_CG for p in clustered], axis=0).max()
 
 
 def test_proposals_are_sorted_by_score_times_quality_or_by_score(bar_scene):
     rng = np.random.default_rng(6)
     # Few distinct score levels force ties that quality must break.
     scores = np.round(rng.uniform(0.0, 1.0, len(bar_scene.points_C)), 1)
-    proposals = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=20,
-                               nms_radius=0.01, ranking="score")
+    proposals = propose_grasps(
+        bar_scene.points_C, bar_scene.normals_C, scores, top_k=20, nms_radius=0.01, ranking="score"
+    )
     keys = [(proposal.score, proposal.quality) for proposal in proposals]
     assert keys == sorted(keys, reverse=True)
     by_product = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=20, nms_radius=0.01)
@@ -73,8 +75,9 @@ def test_proposals_are_sorted_by_score_times_quality_or_by_score(bar_scene):
 
 def test_candidate_pool_limits_where_proposals_come_from(bar_scene):
     scores = _smooth_scores(bar_scene, bar_scene.truth["bar_center_C"])
-    proposals = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=10,
-                               candidate_pool=3, nms_radius=0.0)
+    proposals = propose_grasps(
+        bar_scene.points_C, bar_scene.normals_C, scores, top_k=10, candidate_pool=3, nms_radius=0.0
+    )
     assert len(proposals) == 3
     assert {p.point_index for p in proposals} == set(np.argsort(-scores)[:3].tolist())
 
@@ -88,14 +91,16 @@ def test_a_grasp_on_the_handle_pulls_along_the_door_normal_not_the_bars_side(bar
         assert part.point_index == own.point_index
         # radius 0: the grasp point's own normal, unchanged.
         normal_C = bar_scene.normals_C[own.point_index]
-        np.testing.assert_allclose(own.direction_of_motion_G,
-                                   own.X_CG[:3, :3].T @ (normal_C / np.linalg.norm(normal_C)), atol=1e-9)
+        np.testing.assert_allclose(
+            own.direction_of_motion_G, own.X_CG[:3, :3].T @ (normal_C / np.linalg.norm(normal_C)), atol=1e-9
+        )
         motion_C = part.X_CG[:3, :3] @ part.direction_of_motion_G
         assert motion_C @ door_normal_C > 0.9
     # The bar's sides and top give some local normals far from the door's.
     local_C = [p.X_CG[:3, :3] @ p.direction_of_motion_G for p in local]
     assert min(m @ door_normal_C for m in local_C) < min(
-        (p.X_CG[:3, :3] @ p.direction_of_motion_G) @ door_normal_C for p in on_handle)
+        (p.X_CG[:3, :3] @ p.direction_of_motion_G) @ door_normal_C for p in on_handle
+    )
 
 
 def test_proposal_fields(bar_scene):
@@ -123,8 +128,11 @@ def test_world_transform(bar_scene):
     proposals = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=4)
     angle = 0.3
     X_WC = np.eye(4)
-    X_WC[:3, :3] = [[np.cos(angle), 0.0, np.sin(angle)], [0.0, 1.0, 0.0],
-                    [-np.sin(angle), 0.0, np.cos(angle)]]
+    X_WC[:3, :3] = [
+        [np.cos(angle), 0.0, np.sin(angle)],
+        [0.0, 1.0, 0.0],
+        [-np.sin(angle), 0.0, np.cos(angle)],
+    ]
     X_WC[:3, 3] = [1.0, -0.5, 1.2]
     X_WG = grasp_poses_in_world(proposals, X_WC)
     assert X_WG.shape == (4, 4, 4)
@@ -159,10 +167,10 @@ def test_empty_tiny_and_degenerate_inputs():
 
 def test_min_quality_drops_infeasible_grasps(bar_scene):
     scores = np.random.default_rng(7).uniform(size=len(bar_scene.points_C))
-    all_grasps = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=50,
-                                nms_radius=0.0)
-    feasible = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=50,
-                              nms_radius=0.0, min_quality=0.3)
+    all_grasps = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=50, nms_radius=0.0)
+    feasible = propose_grasps(
+        bar_scene.points_C, bar_scene.normals_C, scores, top_k=50, nms_radius=0.0, min_quality=0.3
+    )
     assert any(p.quality < 0.3 for p in all_grasps)  # random points hit the flat door
     assert feasible and all(p.quality >= 0.3 for p in feasible)
 
@@ -191,7 +199,8 @@ def test_rigid_prefers_a_free_edge_over_the_face():
 
 def test_rigid_subsampled_scoring_tracks_exact_scoring(bar_scene, rigid_scores):
     subsampled = RigidGraspScorer(max_evaluated_points=512).score_points(
-        bar_scene.points_C, bar_scene.normals_C, np.random.default_rng(0))
+        bar_scene.points_C, bar_scene.normals_C, np.random.default_rng(0)
+    )
     assert subsampled.shape == rigid_scores.shape
     handle = bar_scene.labels == synthetic.BAR
     assert subsampled[handle].mean() > subsampled[~handle].mean() + 0.5
@@ -214,8 +223,7 @@ def test_random_scorer_is_reproducible(bar_scene):
 def test_scorers_handle_empty_clouds():
     rng = np.random.default_rng(0)
     for name in ("rigid", "random"):
-        assert make_point_scorer(name).score_points(np.zeros((0, 3)), np.zeros((0, 3)),
-                                                    rng).shape == (0,)
+        assert make_point_scorer(name).score_points(np.zeros((0, 3)), np.zeros((0, 3)), rng).shape == (0,)
 
 
 def test_registry(monkeypatch):
@@ -238,8 +246,7 @@ def test_registry(monkeypatch):
     register_point_scorer("constant", ConstantScorer)  # how `aograsp` plugs in: one line
     scorer = make_point_scorer("constant", value=0.25)
     assert isinstance(scorer, baselines.PointScorer)
-    np.testing.assert_array_equal(scorer.score_points(np.zeros((3, 3)), np.zeros((3, 3)), None),
-                                  0.25)
+    np.testing.assert_array_equal(scorer.score_points(np.zeros((3, 3)), np.zeros((3, 3)), None), 0.25)
     with pytest.raises(ValueError):
         register_point_scorer("constant", ConstantScorer)
     register_point_scorer("constant", ConstantScorer, overwrite=True)

@@ -86,14 +86,18 @@ def test_feature_set_3_batched_sampled_counts_and_empty_items():
     loss = hardest_contrastive_loss(features_a, features_b, matches, num_pairs=ALL, num_negatives=ALL)
     # Item 1 has no matches: skipped, so the batch mean is item 0's loss, not half of it.
     assert float(loss) == pytest.approx(item0, rel=1e-9)
-    both = hardest_contrastive_loss(features_a, features_b, [matches[0], matches[0]], num_pairs=ALL, num_negatives=ALL)
+    both = hardest_contrastive_loss(
+        features_a, features_b, [matches[0], matches[0]], num_pairs=ALL, num_negatives=ALL
+    )
     assert float(both) == pytest.approx(item0, rel=1e-9)
     # num_pairs = 1: |Z| is the number *sampled*, so the positive term is 0.25 / 1 whichever
     # pair is drawn (both pairs have the same positive distance).
     a, b = torch.tensor([a0]), torch.tensor([[[0.6, 0, 0], [0, 0.6, 3.0], [0, 0, 30.0]]])
     for seed in range(5):
         generator = torch.Generator().manual_seed(seed)
-        value = hardest_contrastive_loss(a, b, torch.tensor([[[0, 0], [1, 1]]]), num_pairs=1, num_negatives=ALL, generator=generator)
+        value = hardest_contrastive_loss(
+            a, b, torch.tensor([[[0, 0], [1, 1]]]), num_pairs=1, num_negatives=ALL, generator=generator
+        )
         # a1 is 0.5 from a2 in view a; b1's negatives in a: a0 (3.06), a2 (0.781): pair (1,1)
         # adds the a2 term; pair (0,0) has none.
         assert float(value) in (pytest.approx(0.25), pytest.approx(0.25 + (1.4 - math.sqrt(0.61)) ** 2 / 6))
@@ -102,7 +106,9 @@ def test_feature_set_3_batched_sampled_counts_and_empty_items():
 def test_negative_equal_to_true_match_only_contributes_nothing():
     fa, fb = torch.zeros(2, 2), torch.tensor([[0.0, 0.05], [5.0, 5.0]])
     # The only negative of f_a[0] is b0 = its match (excluded), the only negative of f_b[0] is a0.
-    loss = hardest_contrastive_loss_from_samples(fa, fb, torch.tensor([[0, 0]]), torch.tensor([0]), torch.tensor([0]))
+    loss = hardest_contrastive_loss_from_samples(
+        fa, fb, torch.tensor([[0, 0]]), torch.tensor([0]), torch.tensor([0])
+    )
     assert float(loss) == 0.0  # 0.05 < m_p and no valid negative
 
 
@@ -112,7 +118,8 @@ def test_sampling_is_reproducible_with_a_generator_and_gradients_are_finite():
     fb = torch.zeros(2, 100, 8, requires_grad=True)
     matches = torch.stack([torch.arange(100), torch.arange(100)], dim=1).expand(2, 100, 2)
     values = [
-        hardest_contrastive_loss(fa, fb, matches, generator=torch.Generator().manual_seed(3)) for _ in range(2)
+        hardest_contrastive_loss(fa, fb, matches, generator=torch.Generator().manual_seed(3))
+        for _ in range(2)
     ]
     assert values[0].item() == values[1].item()
     # All features equal: positive 0, every hardest negative at 0 -> 1.4^2 / 20 per term,

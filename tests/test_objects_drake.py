@@ -17,13 +17,12 @@ SIMULATED_SEEDS = range(3)
 OPEN_EFFORT = {"revolute": 10.0, "prismatic": 25.0}  # N·m (~20 N at a handle), N
 
 
-
-
 def build(name, time_step=2e-3):
     files = resolve_object(name)
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(
-        MultibodyPlantConfig(time_step=time_step, discrete_contact_approximation="sap"), builder)
+        MultibodyPlantConfig(time_step=time_step, discrete_contact_approximation="sap"), builder
+    )
     instance = add_object(plant, files)
     plant.Finalize()
     return files, plant, scene_graph, instance, builder.Build()
@@ -32,8 +31,7 @@ def build(name, time_step=2e-3):
 def part_radius(files, joint):
     """Largest distance of the part's bounding box from its hinge axis (for drift at the part)."""
     bbox = np.array([files.metadata["bbox"]["min"], files.metadata["bbox"]["max"]])
-    corners = np.array([[bbox[i, 0], bbox[j, 1], bbox[k, 2]]
-                        for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    corners = np.array([[bbox[i, 0], bbox[j, 1], bbox[k, 2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
     offsets = corners - joint["origin"]
     return np.linalg.norm(np.cross(offsets, joint["axis"]), axis=1).max()
 
@@ -75,9 +73,8 @@ def simulate_closed_then_pushed(name):
     q_closed = plant.GetPositions(plant_context).copy()
     joints = files.metadata["joints"]
     index = [plant.GetJointByName(j["name"], instance).position_start() for j in joints]
-    for joint, i in zip(joints, index):
-        effort[plant.GetJointByName(joint["name"], instance).velocity_start()] = \
-            OPEN_EFFORT[joint["type"]]
+    for joint, _ in zip(joints, index):
+        effort[plant.GetJointByName(joint["name"], instance).velocity_start()] = OPEN_EFFORT[joint["type"]]
     port.FixValue(plant_context, effort)
     history = []
     for k in range(40):

@@ -12,7 +12,9 @@ from pydrake.systems.framework import DiagramBuilder
 
 from aograsp_drake.objects import resolve_object
 from aograsp_drake.objects.external import (
-    convex_decomposition, load_model, load_partnet_mobility,
+    convex_decomposition,
+    load_model,
+    load_partnet_mobility,
 )
 from aograsp_drake.scenes import add_object
 
@@ -47,21 +49,32 @@ MOBILITY_URDF = """<?xml version="1.0"?>
 def write_partnet_folder(folder):
     (folder / "textured_objs").mkdir(parents=True)
     # Body (y up, front +z): an open-front box of 5 walls, 0.4 wide, 0.5 tall, 0.4 deep.
-    walls = [([0.4, 0.02, 0.4], [0, -0.24, 0]), ([0.4, 0.02, 0.4], [0, 0.24, 0]),
-             ([0.02, 0.5, 0.4], [-0.19, 0, 0]), ([0.02, 0.5, 0.4], [0.19, 0, 0]),
-             ([0.4, 0.5, 0.02], [0, 0, -0.19])]
-    body = trimesh.util.concatenate([trimesh.creation.box(s, trimesh.transformations
-                                     .translation_matrix(p)) for s, p in walls])
+    walls = [
+        ([0.4, 0.02, 0.4], [0, -0.24, 0]),
+        ([0.4, 0.02, 0.4], [0, 0.24, 0]),
+        ([0.02, 0.5, 0.4], [-0.19, 0, 0]),
+        ([0.02, 0.5, 0.4], [0.19, 0, 0]),
+        ([0.4, 0.5, 0.02], [0, 0, -0.19]),
+    ]
+    body = trimesh.util.concatenate(
+        [trimesh.creation.box(s, trimesh.transformations.translation_matrix(p)) for s, p in walls]
+    )
     body.export(folder / "textured_objs" / "body.obj")
     # Door in the door link frame (hinge line at its origin, leaf toward -x, in front).
-    door = trimesh.creation.box([0.4, 0.5, 0.02],
-                                trimesh.transformations.translation_matrix([-0.2, 0, 0.011]))
+    door = trimesh.creation.box(
+        [0.4, 0.5, 0.02], trimesh.transformations.translation_matrix([-0.2, 0, 0.011])
+    )
     door.export(folder / "textured_objs" / "door.obj")
     (folder / "mobility.urdf").write_text(MOBILITY_URDF)
     (folder / "meta.json").write_text(json.dumps({"model_cat": "StorageFurniture"}))
-    (folder / "mobility_v2.json").write_text(json.dumps(
-        [{"id": 0, "parent": 1, "joint": "hinge", "name": "rotation_door"},
-         {"id": 1, "parent": -1, "joint": "heavy", "name": "cabinet_frame"}]))
+    (folder / "mobility_v2.json").write_text(
+        json.dumps(
+            [
+                {"id": 0, "parent": 1, "joint": "hinge", "name": "rotation_door"},
+                {"id": 1, "parent": -1, "joint": "heavy", "name": "cabinet_frame"},
+            ]
+        )
+    )
 
 
 @pytest.fixture
@@ -72,12 +85,15 @@ def cache(tmp_path, monkeypatch):
 def simulate_push(files, effort, duration=1.0):
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(
-        MultibodyPlantConfig(time_step=2e-3, discrete_contact_approximation="sap"), builder)
+        MultibodyPlantConfig(time_step=2e-3, discrete_contact_approximation="sap"), builder
+    )
     add_object(plant, files)
     plant.Finalize()
     diagram = builder.Build()
-    shapes = [scene_graph.model_inspector().GetShape(g)
-              for g in scene_graph.model_inspector().GetAllGeometryIds(Role.kProximity)]
+    shapes = [
+        scene_graph.model_inspector().GetShape(g)
+        for g in scene_graph.model_inspector().GetAllGeometryIds(Role.kProximity)
+    ]
     simulator = Simulator(diagram)
     plant_context = plant.GetMyMutableContextFromRoot(simulator.get_mutable_context())
     plant.get_applied_generalized_force_input_port().FixValue(plant_context, [effort])
@@ -96,8 +112,7 @@ def test_partnet_folder_loads_with_convex_colliders_and_derived_metadata(tmp_pat
     (joint,) = meta["joints"]
     assert joint["type"] == "revolute" and joint["lower"] == 0.0
     assert np.isclose(joint["upper"], 1.5)
-    assert meta["parts"] == [{"link": "link_0", "joint": "joint_0", "kind": "door",
-                              "handles": []}]
+    assert meta["parts"] == [{"link": "link_0", "joint": "joint_0", "kind": "door", "handles": []}]
     assert np.allclose(meta["bbox"]["min"][2], 0.0, atol=1e-6)  # O at the bottom centre.
     assert np.allclose(np.add(meta["bbox"]["min"][:2], meta["bbox"]["max"][:2]), 0, atol=1e-6)
     assert np.allclose(np.abs(joint["axis"]), [0, 0, 1], atol=1e-6)  # Side hinge, z up.
@@ -123,9 +138,14 @@ def test_plain_urdf_gets_metadata_derived_from_its_joints(tmp_path, cache):
 
 
 def test_convex_decomposition_components_are_convex_and_cover_the_parts():
-    pieces = convex_decomposition(trimesh.util.concatenate([
-        trimesh.creation.box([0.1, 0.1, 0.1]),
-        trimesh.creation.icosphere(radius=0.05).apply_translation([0.3, 0, 0])]),
-        method="components")
+    pieces = convex_decomposition(
+        trimesh.util.concatenate(
+            [
+                trimesh.creation.box([0.1, 0.1, 0.1]),
+                trimesh.creation.icosphere(radius=0.05).apply_translation([0.3, 0, 0]),
+            ]
+        ),
+        method="components",
+    )
     assert len(pieces) == 2 and all(p.is_convex for p in pieces)
     assert np.isclose(sum(p.volume for p in pieces), 0.001 + 4 / 3 * np.pi * 0.05**3, rtol=0.05)

@@ -12,7 +12,11 @@ import pytest
 import trimesh
 
 from aograsp_drake.objects import (
-    CATEGORIES, list_named_objects, make_named_object, make_object, resolve_object,
+    CATEGORIES,
+    list_named_objects,
+    make_named_object,
+    make_object,
+    resolve_object,
 )
 from aograsp_drake.objects import geometry as geo
 from aograsp_drake.objects.parts import gravity_torque, rotate_about_axis
@@ -64,7 +68,7 @@ def test_every_category_and_seed_generates_valid_specs(specs):
 
 
 def test_categories_have_their_paper_specific_structure(specs):
-    for (category, seed), spec in specs.items():
+    for (category, _seed), spec in specs.items():
         kinds = {p.kind for p in spec.parts}
         axes = [j.axis for j in spec.joints]
         if category in ("Dishwasher", "Oven"):
@@ -91,11 +95,12 @@ def test_same_seed_gives_byte_identical_files(specs):
 
 def test_different_seeds_differ_in_size_and_handle(specs):
     for category in CATEGORIES:
-        sizes = [tuple(np.round(np.ptp(specs[(category, s)].bounding_box(), axis=0), 4))
-                 for s in SEEDS]
+        sizes = [tuple(np.round(np.ptp(specs[(category, s)].bounding_box(), axis=0), 4)) for s in SEEDS]
         assert len(set(sizes)) == len(sizes), category
-        handles = [tuple((h.type, round(h.length, 4), round(h.clearance, 4))
-                         for h in specs[(category, s)].handles) for s in SEEDS]
+        handles = [
+            tuple((h.type, round(h.length, 4), round(h.clearance, 4)) for h in specs[(category, s)].handles)
+            for s in SEEDS
+        ]
         with_handles = [h for h in handles if h]
         assert len(with_handles) >= 6, category
         assert len(set(with_handles)) == len(with_handles), category
@@ -231,8 +236,9 @@ def test_overrides_replace_only_the_named_parameter():
     plain = make_object("Microwave", 4)
     wide = make_object("Microwave", 4, width=0.59)
     assert wide.params["width"] == 0.59
-    assert {k: v for k, v in wide.params.items() if k != "width"} == \
-        {k: v for k, v in plain.params.items() if k != "width"}
+    assert {k: v for k, v in wide.params.items() if k != "width"} == {
+        k: v for k, v in plain.params.items() if k != "width"
+    }
     knob = make_object("StorageFurniture", 4, handle_type="knob", layout="double_door")
     assert {h.type for h in knob.handles} == {"knob"} and len(knob.parts) == 2
     with pytest.raises(ValueError, match="unknown parameters"):
@@ -251,8 +257,12 @@ def test_named_set_has_the_papers_21_objects(named_specs):
         spec = named_specs[name]
         hinge = name.rsplit("_", 1)[1]
         assert np.allclose(spec.joints[0].axis, axis_by_hinge[hinge]), name
-        expected = {"cylindrical": "bar", "lshaped": "lshaped", "smooth": "hold_smooth",
-                    "textured": "hold_textured"}[name.split("_")[1]]
+        expected = {
+            "cylindrical": "bar",
+            "lshaped": "lshaped",
+            "smooth": "hold_smooth",
+            "textured": "hold_textured",
+        }[name.split("_")[1]]
         assert [h.type for h in spec.handles] == [expected]
     assert named_specs["drawer"].joints[0].type == "prismatic"
     assert named_specs["toaster_oven"].joints[0].axis[1] > 0.99  # Bottom hinge.
@@ -263,9 +273,14 @@ def test_named_set_has_the_papers_21_objects(named_specs):
 def test_hinged_parts_open_outward():
     """Opening any hinged part moves its free edge away from the body (+x for fronts,
     +z for lids), never into it."""
-    for name in ["cabinet_cylindrical_hinge_left", "cabinet_cylindrical_hinge_right",
-                 "cabinet_cylindrical_hinge_up", "cabinet_cylindrical_hinge_down",
-                 "microwave_a", "toaster_oven"]:
+    for name in [
+        "cabinet_cylindrical_hinge_left",
+        "cabinet_cylindrical_hinge_right",
+        "cabinet_cylindrical_hinge_up",
+        "cabinet_cylindrical_hinge_down",
+        "microwave_a",
+        "toaster_oven",
+    ]:
         spec = make_named_object(name)
         joint, handle = spec.joints[0], spec.handles[0]
         moved = rotate_about_axis(handle.center - joint.origin, joint.axis, [0.3])[0]
@@ -280,29 +295,32 @@ def test_resolve_object_caches_atomically(tmp_path, monkeypatch):
     assert files.metadata["category"] == "Box" and files.metadata["seed"] == 2
     mtime = files.model_path.stat().st_mtime_ns
     assert resolve_object("Box:2").model_path.stat().st_mtime_ns == mtime  # Not rewritten.
-    written = {p.relative_to(files.model_path.parent): p.read_bytes()
-               for p in files.model_path.parent.rglob("*") if p.is_file()}
-    expected = {Path(k): v for k, v in
-                object_files(make_object("Box", 2)).items()}
+    written = {
+        p.relative_to(files.model_path.parent): p.read_bytes()
+        for p in files.model_path.parent.rglob("*")
+        if p.is_file()
+    }
+    expected = {Path(k): v for k, v in object_files(make_object("Box", 2)).items()}
     assert written == expected
     # Two processes racing on a new object both succeed, leaving no temporary folders.
-    code = ("from aograsp_drake.objects import resolve_object; "
-            "print(resolve_object('Safe:7').model_path)")
-    runs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE)
-            for _ in range(2)]
+    code = "from aograsp_drake.objects import resolve_object; print(resolve_object('Safe:7').model_path)"
+    runs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE) for _ in range(2)]
     outputs = [r.communicate()[0].decode().strip() for r in runs]
     assert all(r.returncode == 0 for r in runs) and outputs[0] == outputs[1]
     raced = Path(outputs[0]).parent
-    assert {str(p.relative_to(raced)): p.read_bytes() for p in raced.rglob("*") if p.is_file()} \
-        == object_files(make_object("Safe", 7)), "other processes wrote the same bytes"
+    assert {
+        str(p.relative_to(raced)): p.read_bytes() for p in raced.rglob("*") if p.is_file()
+    } == object_files(make_object("Safe", 7)), "other processes wrote the same bytes"
     leftovers = [p for p in files.model_path.parents[1].iterdir() if p.name.startswith(".")]
     assert leftovers == []
 
 
 def test_generating_objects_never_imports_pydrake():
-    code = ("import sys; from aograsp_drake.objects import make_object, make_named_object; "
-            "from aograsp_drake.objects.writer import object_files; "
-            "from aograsp_drake.objects import viewpoints, external; "
-            "object_files(make_object('Oven', 1)); object_files(make_named_object('drawer')); "
-            "assert not [m for m in sys.modules if m.startswith('pydrake')], 'pydrake imported'")
+    code = (
+        "import sys; from aograsp_drake.objects import make_object, make_named_object; "
+        "from aograsp_drake.objects.writer import object_files; "
+        "from aograsp_drake.objects import viewpoints, external; "
+        "object_files(make_object('Oven', 1)); object_files(make_named_object('drawer')); "
+        "assert not [m for m in sys.modules if m.startswith('pydrake')], 'pydrake imported'"
+    )
     subprocess.run([sys.executable, "-c", code], check=True)

@@ -9,12 +9,12 @@ import pytest
 from aograsp_drake import scenes
 from aograsp_drake.objects import resolve_object
 from aograsp_drake.objects.viewpoints import (
-    posed_bbox, sample_camera_pose, sample_open_joint_state,
+    posed_bbox,
+    sample_camera_pose,
+    sample_open_joint_state,
 )
 
 FOV_Y = np.radians(45.0)
-
-
 
 
 def test_opening_changes_the_picture_and_reveals_the_interior():
@@ -22,7 +22,8 @@ def test_opening_changes_the_picture_and_reveals_the_interior():
     X_OC = scenes.front_view(files.metadata, scenes.open_fraction_state(files.metadata, 0.6))
     rgb_closed, depth_closed, mask_closed = scenes.render_images(files, {}, X_OC)
     rgb_open, depth_open, mask_open = scenes.render_images(
-        files, scenes.open_fraction_state(files.metadata, 0.6), X_OC)
+        files, scenes.open_fraction_state(files.metadata, 0.6), X_OC
+    )
     assert rgb_closed.shape == (240, 320, 3) and mask_closed.mean() > 0.05
     changed = np.abs(rgb_open.astype(int) - rgb_closed).sum(axis=2) > 30
     assert changed.mean() > 0.03
@@ -31,8 +32,7 @@ def test_opening_changes_the_picture_and_reveals_the_interior():
     assert np.sum(depth_open[both] > depth_closed[both] + 0.05) > 100
 
 
-@pytest.mark.parametrize("name", ["StorageFurniture:7", "cabinet_smooth_hold_hinge_up",
-                                  "TrashCan:4"])
+@pytest.mark.parametrize("name", ["StorageFurniture:7", "cabinet_smooth_hold_hinge_up", "TrashCan:4"])
 def test_sampled_viewpoints_keep_the_object_in_the_frame(name):
     """Closed and open states: the posed bounding box keeps swung-out parts in view."""
     files = resolve_object(name)
@@ -57,7 +57,24 @@ def test_contact_sheet_lists_every_category_and_named_object():
 def test_cli_renders_a_small_contact_sheet(tmp_path):
     out = tmp_path / "sheet.png"
     # One seed per category at thumbnail size keeps this quick.
-    subprocess.run([sys.executable, "-m", "aograsp_drake.scenes", "contact-sheet", "--out",
-                    str(out), "--seeds", "1", "--width", "96", "--height", "72",
-                    "--dpi", "40"], check=True, capture_output=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "aograsp_drake.scenes",
+            "contact-sheet",
+            "--out",
+            str(out),
+            "--seeds",
+            "1",
+            "--width",
+            "96",
+            "--height",
+            "72",
+            "--dpi",
+            "40",
+        ],
+        check=True,
+        capture_output=True,
+    )
     assert out.stat().st_size > 10_000

@@ -5,8 +5,16 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from aograsp_drake.objects.viewpoints import (
-    DISTANCE_RANGE, ELEVATION_RANGE_DEG, YAW_RANGE_DEG, closed_joint_state, fit_distance,
-    look_at, posed_bbox, sample_camera_pose, sample_joint_state, sample_open_joint_state,
+    DISTANCE_RANGE,
+    ELEVATION_RANGE_DEG,
+    YAW_RANGE_DEG,
+    closed_joint_state,
+    fit_distance,
+    look_at,
+    posed_bbox,
+    sample_camera_pose,
+    sample_joint_state,
+    sample_open_joint_state,
     viewing_direction,
 )
 
@@ -14,8 +22,8 @@ FOV_Y = np.radians(45.0)
 ASPECT = 4.0 / 3.0
 
 boxes = st.tuples(st.floats(0.15, 1.2), st.floats(0.15, 1.2), st.floats(0.15, 1.9)).map(
-    lambda size: np.array([[-size[0] / 2, -size[1] / 2, 0.0],
-                           [size[0] / 2, size[1] / 2, size[2]]]))
+    lambda size: np.array([[-size[0] / 2, -size[1] / 2, 0.0], [size[0] / 2, size[1] / 2, size[2]]])
+)
 
 
 def project(X_OC, p_O, fov_y=FOV_Y, aspect=ASPECT):
@@ -44,8 +52,7 @@ def test_camera_pose_follows_the_papers_ranges_and_sees_the_whole_object(bbox, s
     # Drake camera convention: z forward onto the centre, x right (horizontal), y down.
     assert np.allclose(R[:, 2], -offset / distance)
     assert abs(R[2, 0]) < 1e-9 and R[2, 1] < 0
-    corners = np.array([[bbox[i, 0], bbox[j, 1], bbox[k, 2]]
-                        for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    corners = np.array([[bbox[i, 0], bbox[j, 1], bbox[k, 2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
     u, v, depth = project(X_OC, corners)
     assert np.all(depth > 0) and np.all(np.abs(u) <= 1.0) and np.all(np.abs(v) <= 1.0)
 
@@ -59,19 +66,17 @@ def test_front_view_looks_along_minus_x():
 def test_yaw_covers_both_sides_of_the_front():
     rng = np.random.default_rng(0)
     bbox = np.array([[-0.2, -0.3, 0.0], [0.2, 0.3, 0.4]])
-    yaws = [np.degrees(np.arctan2(*sample_camera_pose(rng, bbox)[[1, 0], 3] - [0, 0]))
-            for _ in range(200)]
+    yaws = [np.degrees(np.arctan2(*sample_camera_pose(rng, bbox)[[1, 0], 3] - [0, 0])) for _ in range(200)]
     assert min(yaws) < -45 and max(yaws) > 45
 
 
-METADATA = {"joints": [
-    {"name": "door_0_hinge", "type": "revolute", "lower": 0.0, "upper": 2.0,
-     "closed_position": 0.0},
-    {"name": "drawer_0_slide", "type": "prismatic", "lower": 0.0, "upper": 0.4,
-     "closed_position": 0.0},
-    {"name": "door_1_hinge", "type": "revolute", "lower": 0.0, "upper": 1.5,
-     "closed_position": 0.0},
-]}
+METADATA = {
+    "joints": [
+        {"name": "door_0_hinge", "type": "revolute", "lower": 0.0, "upper": 2.0, "closed_position": 0.0},
+        {"name": "drawer_0_slide", "type": "prismatic", "lower": 0.0, "upper": 0.4, "closed_position": 0.0},
+        {"name": "door_1_hinge", "type": "revolute", "lower": 0.0, "upper": 1.5, "closed_position": 0.0},
+    ]
+}
 
 
 @settings(max_examples=100, deadline=None)
@@ -99,17 +104,31 @@ def test_joint_state_sampler_mixes_closed_and_open_states():
 
 
 def test_posed_bbox_follows_opening_parts():
-    door = {"name": "door_0_hinge", "type": "revolute", "origin": [0.2, 0.2, 0.0],
-            "axis": [0.0, 0.0, 1.0], "lower": 0.0, "upper": 2.0, "closed_position": 0.0}
-    drawer = {"name": "drawer_0_slide", "type": "prismatic", "origin": [0.2, 0.0, 0.5],
-              "axis": [1.0, 0.0, 0.0], "lower": 0.0, "upper": 0.3, "closed_position": 0.0}
+    door = {
+        "name": "door_0_hinge",
+        "type": "revolute",
+        "origin": [0.2, 0.2, 0.0],
+        "axis": [0.0, 0.0, 1.0],
+        "lower": 0.0,
+        "upper": 2.0,
+        "closed_position": 0.0,
+    }
+    drawer = {
+        "name": "drawer_0_slide",
+        "type": "prismatic",
+        "origin": [0.2, 0.0, 0.5],
+        "axis": [1.0, 0.0, 0.0],
+        "lower": 0.0,
+        "upper": 0.3,
+        "closed_position": 0.0,
+    }
     metadata = {
         "bbox": {"min": [-0.2, -0.2, 0.0], "max": [0.22, 0.2, 0.6]},
         "joints": [door, drawer],
-        "parts": [{"joint": "door_0_hinge", "bbox": {"min": [0.2, -0.2, 0.0],
-                                                     "max": [0.22, 0.2, 0.4]}},
-                  {"joint": "drawer_0_slide", "bbox": {"min": [-0.15, -0.2, 0.4],
-                                                       "max": [0.22, 0.2, 0.6]}}],
+        "parts": [
+            {"joint": "door_0_hinge", "bbox": {"min": [0.2, -0.2, 0.0], "max": [0.22, 0.2, 0.4]}},
+            {"joint": "drawer_0_slide", "bbox": {"min": [-0.15, -0.2, 0.4], "max": [0.22, 0.2, 0.6]}},
+        ],
     }
     assert np.allclose(posed_bbox(metadata, {}), [[-0.2, -0.2, 0.0], [0.22, 0.2, 0.6]])
     opened = posed_bbox(metadata, {"door_0_hinge": np.pi / 2, "drawer_0_slide": 0.3})

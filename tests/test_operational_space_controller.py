@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 from pydrake.common.value import AbstractValue
-from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.analysis import Simulator
@@ -25,7 +25,9 @@ def arm():
     builder = DiagramBuilder()
     station = builder.AddSystem(MakeStation(scenario))
     osc = builder.AddSystem(
-        OperationalSpaceController(make_arm_controller_plant(scenario), np.asarray(scenario.robot.initial_positions))
+        OperationalSpaceController(
+            make_arm_controller_plant(scenario), np.asarray(scenario.robot.initial_positions)
+        )
     )
     builder.Connect(station.GetOutputPort(f"{PANDA}.state"), osc.GetInputPort("panda.state"))
     builder.Connect(osc.GetOutputPort("torque"), station.GetInputPort(f"{PANDA}.torque"))

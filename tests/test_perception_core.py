@@ -239,9 +239,7 @@ def test_noise_sigma_grows_with_depth_as_configured():
 
 
 def test_disparity_quantisation_puts_depth_on_the_disparity_lattice():
-    config = DepthNoiseConfig(
-        enabled=True, edge_dropout_probability=0.0, random_dropout_probability=0.0
-    )
+    config = DepthNoiseConfig(enabled=True, edge_dropout_probability=0.0, random_dropout_probability=0.0)
     depth, label = flat_images(1.5, size=50)
     focal = 600.0
     noisy = apply_depth_noise(depth, label, config, np.random.default_rng(2), focal)
@@ -274,7 +272,9 @@ def test_edge_dropout_only_hits_edges_and_invalid_pixels_stay_invalid():
 def test_random_dropout_rate_and_disabled_noise():
     depth, label = flat_images(1.0)
     config = DepthNoiseConfig(
-        enabled=True, quantization="none", random_dropout_probability=0.1,
+        enabled=True,
+        quantization="none",
+        random_dropout_probability=0.1,
         edge_dropout_probability=0.0,
     )
     noisy = apply_depth_noise(depth, label, config, np.random.default_rng(0), 150.0)
@@ -301,9 +301,7 @@ def test_noise_config_nests_in_a_drake_yaml_schema():
         schema=Scenario,
         data="depth_noise: {enabled: true, sigma_base_m: 0.003, quantization: fixed}",
     )
-    assert scenario.depth_noise == DepthNoiseConfig(
-        enabled=True, sigma_base_m=0.003, quantization="fixed"
-    )
+    assert scenario.depth_noise == DepthNoiseConfig(enabled=True, sigma_base_m=0.003, quantization="fixed")
 
 
 # ---------------------------------------------------------------- extract_segmented_cloud
@@ -330,8 +328,13 @@ def test_extract_returns_num_points_in_both_frames():
     "make_label, message",
     [
         (lambda label: label.fill(BACKGROUND), "no pixels carry the target labels"),
-        (lambda label: label.__setitem__((slice(30, 90), slice(40, 120)), BACKGROUND)
-         or label.__setitem__((slice(50, 52), slice(60, 65)), TARGET), "only 10 valid points"),
+        (
+            lambda label: (
+                label.__setitem__((slice(30, 90), slice(40, 120)), BACKGROUND)
+                or label.__setitem__((slice(50, 52), slice(60, 65)), TARGET)
+            ),
+            "only 10 valid points",
+        ),
     ],
 )
 def test_empty_or_tiny_segmentation_gives_an_empty_cloud_and_a_warning(make_label, message):
@@ -370,7 +373,6 @@ def test_the_core_does_not_import_pydrake():
     import sys
 
     code = (
-        "import sys, aograsp_drake.perception; "
-        "sys.exit('pydrake' in sys.modules or 'torch' in sys.modules)"
+        "import sys, aograsp_drake.perception; sys.exit('pydrake' in sys.modules or 'torch' in sys.modules)"
     )
     assert subprocess.run([sys.executable, "-c", code]).returncode == 0

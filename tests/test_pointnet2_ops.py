@@ -12,7 +12,9 @@ from aograsp_drake.learning import pointnet2_kernels as kernels
 from aograsp_drake.learning import pointnet2_ops as ops
 
 # The implementation fixture only flips a flag, so reusing it across hypothesis examples is safe.
-SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+SETTINGS = settings(
+    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
 
 
 pytestmark = pytest.mark.usefixtures("single_torch_thread", "implementation")
@@ -124,8 +126,12 @@ def test_three_nn_and_interpolation_match_brute_force(unknown, known, chunk):
     np.testing.assert_allclose(dist[0].numpy(), expected_dist, rtol=1e-6, atol=1e-7)
     # Equal distances are interchangeable; otherwise the neighbours must be exactly the same.
     np.testing.assert_allclose(
-        np.sqrt(squared_distances_reference(unknown, known))[np.arange(len(unknown))[:, None], idx[0].numpy()],
-        expected_dist, rtol=1e-6, atol=1e-7,
+        np.sqrt(squared_distances_reference(unknown, known))[
+            np.arange(len(unknown))[:, None], idx[0].numpy()
+        ],
+        expected_dist,
+        rtol=1e-6,
+        atol=1e-7,
     )
 
     features = np.random.default_rng(0).normal(size=(len(known), 5)).astype(np.float32)
@@ -187,7 +193,9 @@ def test_combined_queries_match_brute_force(points, centres, radius, chunk):
 def test_combined_queries_on_a_level0_like_cloud():
     # The real regime: ~4 % of the pairs within the radius, every point with >= 3 hits.
     rng = np.random.default_rng(5)
-    face = np.stack([rng.uniform(-0.3, 0.3, 3000), rng.uniform(-0.4, 0.4, 3000), rng.normal(0, 0.002, 3000)], 1)
+    face = np.stack(
+        [rng.uniform(-0.3, 0.3, 3000), rng.uniform(-0.4, 0.4, 3000), rng.normal(0, 0.002, 3000)], 1
+    )
     points = face.astype(np.float32)
     centres = points[fps_reference(points, 512)]
     idx, dist, nn_idx = ops.ball_query_and_three_nn(

@@ -4,11 +4,11 @@ authors' forward pass (NCHW modules, brute-force index ops)."""
 import numpy as np
 import pytest
 import torch
+from test_pointnet2_ops import ball_query_reference, fps_reference, three_nn_reference
 from torch.nn import functional as F
 
 from aograsp_drake.learning.pointscore_net import PointScoreNet
 from aograsp_drake.learning.preprocess import prepare_cloud, reference_permutation, score_cloud
-from test_pointnet2_ops import ball_query_reference, fps_reference, three_nn_reference
 
 # 0.98 M, counted by hand from the spec's layer tables (SA 352,512; FP 593,792; fc 16,640; head 16,641).
 EXPECTED_PARAMETERS = 979_585
@@ -54,7 +54,9 @@ def reference_forward(model: PointScoreNet, xyz: torch.Tensor) -> torch.Tensor:
         current = level_xyz[-1]
         centres = current[fps_reference(current, sa.npoint)]
         idx = torch.from_numpy(ball_query_reference(current, centres, sa.radius, sa.nsample))
-        grouped_xyz = torch.from_numpy(current.T.copy())[:, idx] - torch.from_numpy(centres.T.copy())[:, :, None]
+        grouped_xyz = (
+            torch.from_numpy(current.T.copy())[:, idx] - torch.from_numpy(centres.T.copy())[:, :, None]
+        )
         grouped = torch.cat([grouped_xyz, level_features[-1][0][:, idx]], dim=0)[None]  # (1, 3 + C, M, K)
         level_features.append(F.max_pool2d(sa.mlps[0](grouped), kernel_size=[1, sa.nsample]).squeeze(-1))
         level_xyz.append(centres)
@@ -172,7 +174,9 @@ def test_reference_permutation_is_the_authors_global_shuffle():
 def test_prepare_cloud_centres_in_float64_and_validates():
     points = object_like_cloud(300, seed=9)
     prepared = prepare_cloud(points, shuffle_like_reference=True)
-    np.testing.assert_array_equal(prepared.points, (points - points.mean(0))[prepared.order].astype(np.float32))
+    np.testing.assert_array_equal(
+        prepared.points, (points - points.mean(0))[prepared.order].astype(np.float32)
+    )
     np.testing.assert_allclose(prepared.mean_C, points.mean(0))
     centred = (points - points.mean(0)).astype(np.float32)
     np.testing.assert_array_equal(prepared.to_input_order(prepared.points), centred)

@@ -3,13 +3,13 @@
 import numpy as np
 import pytest
 import torch
+from conftest import run_cli
 
 from aograsp_drake.grasping.synthetic import door_with_bar_handle
 from aograsp_drake.learning.checkpoint import save_pointscore_checkpoint
 from aograsp_drake.learning.pointscore_net import PointScoreNet
 from aograsp_drake.learning.scorer import AOGraspNetworkScorer
 from aograsp_drake.predict import predict
-from conftest import run_cli
 
 
 @pytest.fixture(scope="module")
@@ -50,7 +50,16 @@ def test_cli_writes_npz_and_png(tmp_path, checkpoint):
     cloud = tmp_path / "cloud.npy"
     np.save(cloud, _cloud(4096))
     out, png = tmp_path / "result.npz", tmp_path / "heatmap.png"
-    result = run_cli("aograsp_drake.predict", str(cloud), "--checkpoint", str(checkpoint), "--out", str(out), "--png", str(png))
+    result = run_cli(
+        "aograsp_drake.predict",
+        str(cloud),
+        "--checkpoint",
+        str(checkpoint),
+        "--out",
+        str(out),
+        "--png",
+        str(png),
+    )
     assert result.returncode == 0, result.stderr
     with np.load(out) as data:
         assert data["scores"].shape == (4096,)
@@ -69,7 +78,9 @@ def test_cli_writes_npz_and_png(tmp_path, checkpoint):
 def test_cli_bad_clouds_fail_clearly(tmp_path, checkpoint, make, expected):
     cloud = tmp_path / "cloud.npy"
     make(cloud)
-    result = run_cli("aograsp_drake.predict", str(cloud), "--checkpoint", str(checkpoint), "--out", str(tmp_path / "r.npz"))
+    result = run_cli(
+        "aograsp_drake.predict", str(cloud), "--checkpoint", str(checkpoint), "--out", str(tmp_path / "r.npz")
+    )
     assert result.returncode == 2
     assert expected in result.stderr and "Traceback" not in result.stderr
 
@@ -79,6 +90,8 @@ def test_cli_bad_checkpoint_fails_clearly(tmp_path):
     np.save(cloud, _cloud(4096))
     bad = tmp_path / "bad.pt"
     bad.write_text("not a checkpoint")
-    result = run_cli("aograsp_drake.predict", str(cloud), "--checkpoint", str(bad), "--out", str(tmp_path / "r.npz"))
+    result = run_cli(
+        "aograsp_drake.predict", str(cloud), "--checkpoint", str(bad), "--out", str(tmp_path / "r.npz")
+    )
     assert result.returncode == 2
     assert "bad.pt" in result.stderr and "Traceback" not in result.stderr

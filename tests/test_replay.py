@@ -7,11 +7,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import run_cli
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-needs_chromium = pytest.mark.skipif(CHROMIUM is None, reason="Chromium is not installed (Debian package 'chromium')")
+needs_chromium = pytest.mark.skipif(
+    CHROMIUM is None, reason="Chromium is not installed (Debian package 'chromium')"
+)
 
 
 def screenshot(html: Path, png: Path, attempts: int = 4) -> np.ndarray:
@@ -56,7 +57,9 @@ def _chromium_screenshot(html: Path, png: Path) -> None:
 
 def test_cli_writes_a_self_contained_replay(tmp_path, repo_root):
     html = tmp_path / "replay.html"
-    result = run_cli("aograsp_drake.run", "scenarios/hold_still.yaml", "--duration", "0.05", "--html", str(html))
+    result = run_cli(
+        "aograsp_drake.run", "scenarios/hold_still.yaml", "--duration", "0.05", "--html", str(html)
+    )
     assert result.returncode == 0, result.stderr
     assert html.stat().st_size > 100_000
     text = html.read_text()

@@ -3,9 +3,9 @@
 from pathlib import Path
 
 import pytest
+from conftest import REPO_ROOT, run_cli
 
 from aograsp_drake.scenario import Scenario, ScenarioError, dump_scenario, load_scenario
-from conftest import REPO_ROOT, run_cli
 
 SCENARIO_FILES = sorted((REPO_ROOT / "scenarios").rglob("*.yaml"))
 
@@ -73,7 +73,10 @@ def test_dump_round_trips(tmp_path):
 
 @pytest.mark.parametrize(
     "text, expected",
-    [("robot:\n  grip_forc: 3\n", "robot.grip_forc: unknown field"), ("random_seed: x\n", "random_seed: expected int")],
+    [
+        ("robot:\n  grip_forc: 3\n", "robot.grip_forc: unknown field"),
+        ("random_seed: x\n", "random_seed: expected int"),
+    ],
 )
 def test_cli_reports_one_line_without_traceback(tmp_path, text, expected):
     result = run_cli("aograsp_drake.run", str(_write(tmp_path, text)))
@@ -90,7 +93,9 @@ def test_cli_missing_file():
     assert "Traceback" not in result.stderr
 
 
-BUILD_FILES = sorted((REPO_ROOT / "scenarios").glob("*.yaml")) + sorted((REPO_ROOT / "scenarios" / "realworld").glob("*_0.yaml"))
+BUILD_FILES = sorted((REPO_ROOT / "scenarios").glob("*.yaml")) + sorted(
+    (REPO_ROOT / "scenarios" / "realworld").glob("*_0.yaml")
+)
 
 
 @pytest.mark.parametrize("path", BUILD_FILES, ids=lambda p: str(p.relative_to(REPO_ROOT)))
@@ -101,7 +106,10 @@ def test_scenario_builds(path):
     diagram = MakeEpisodeDiagram(load_scenario(path))
     context = diagram.CreateDefaultContext()
     assert diagram.HasSubsystemNamed("station")
-    assert context.num_continuous_states() + context.num_discrete_state_groups() + context.num_abstract_states() > 0
+    assert (
+        context.num_continuous_states() + context.num_discrete_state_groups() + context.num_abstract_states()
+        > 0
+    )
 
 
 def test_bring_your_own_model_paths_are_relative_to_the_scenario(tmp_path):
@@ -114,7 +122,9 @@ def test_bring_your_own_model_paths_are_relative_to_the_scenario(tmp_path):
         "<collision name='c'><geometry><box><size>0.3 0.3 0.3</size></box></geometry></collision>"
         "</link></model></sdf>"
     )
-    (tmp_path / "box.json").write_text(json.dumps({"joints": [], "parts": [], "bbox": {"min": [0, 0, 0], "max": [0.3, 0.3, 0.3]}}))
+    (tmp_path / "box.json").write_text(
+        json.dumps({"joints": [], "parts": [], "bbox": {"min": [0, 0, 0], "max": [0.3, 0.3, 0.3]}})
+    )
     scenario = load_scenario(_write(tmp_path, "object:\n  model_file: box.sdf\n  metadata_file: box.json\n"))
     assert scenario.object.model_file == str((tmp_path / "box.sdf").resolve())
     model = resolve_scenario_object(scenario)

@@ -6,14 +6,18 @@ from collections import Counter
 
 import numpy as np
 import pytest
-from pydrake.math import RigidTransform
+from conftest import REPO_ROOT
 
+from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, split_of_seed
 from aograsp_drake.objects import resolve_object
 from aograsp_drake.scenario import load_scenario
-from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, split_of_seed
-from aograsp_drake.scene_suite import MAX_TOP_HEIGHT, TABLE_HEIGHT, write_procedural_suite, write_realworld_suite
+from aograsp_drake.scene_suite import (
+    MAX_TOP_HEIGHT,
+    TABLE_HEIGHT,
+    write_procedural_suite,
+    write_realworld_suite,
+)
 from aograsp_drake.scenes import render_images
-from conftest import REPO_ROOT
 
 SUITE_DIR = REPO_ROOT / "scenarios" / "realworld"
 SCENES = sorted(SUITE_DIR.glob("*.yaml"))
@@ -31,13 +35,18 @@ def test_suite_has_the_papers_proportions():
     assert len(cells) == 15
 
 
-@pytest.mark.parametrize("write_suite, scenes", [(write_realworld_suite, SCENES), (write_procedural_suite, DEV_SCENES)],
-                         ids=["realworld", "procedural_val"])
+@pytest.mark.parametrize(
+    "write_suite, scenes",
+    [(write_realworld_suite, SCENES), (write_procedural_suite, DEV_SCENES)],
+    ids=["realworld", "procedural_val"],
+)
 def test_committed_suite_is_what_the_generator_writes(tmp_path, write_suite, scenes):
     assert scenes
     write_suite(tmp_path, seed=0)
     for path in scenes:
-        assert (tmp_path / path.name).read_text() == path.read_text(), f"{path.name} is stale: rerun make-suite"
+        assert (tmp_path / path.name).read_text() == path.read_text(), (
+            f"{path.name} is stale: rerun make-suite"
+        )
 
 
 def test_development_suite_holds_held_out_instances_of_every_train_category():
@@ -66,7 +75,12 @@ def test_scene_renders_its_object_inside_the_frame(path):
     X_OC = (X_WO.inverse() @ X_WC).GetAsMatrix4()
     fov_y = np.radians(camera.focal.y)
     _, depth, mask = render_images(
-        resolve_object(scenario.object.name), scenario.object.joint_positions, X_OC, width=160, height=120, fov_y=fov_y
+        resolve_object(scenario.object.name),
+        scenario.object.joint_positions,
+        X_OC,
+        width=160,
+        height=120,
+        fov_y=fov_y,
     )
     assert mask.mean() > 0.03, "the object covers almost none of the image"
     border = np.concatenate([mask[0], mask[-1], mask[:, 0], mask[:, -1]])

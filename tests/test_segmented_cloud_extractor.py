@@ -3,15 +3,14 @@ Drake RgbdSensor render)."""
 
 import logging
 
-from pydrake.common.value import AbstractValue
-
 import numpy as np
 import pytest
+from pydrake.common.schema import Transform
+from pydrake.common.value import AbstractValue
 from pydrake.geometry import Box
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
 from pydrake.multibody.tree import SpatialInertia
-from pydrake.common.schema import Transform
 from pydrake.perception import PointCloud
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.sensors import (
@@ -67,7 +66,9 @@ def evaluate(system, depth_image, label_image, X_WB=None):
 def test_ports_have_the_documented_names_and_types():
     system = SegmentedCloudExtractor(CAMERA_INFO, [TARGET])
     assert [system.get_input_port(i).get_name() for i in range(3)] == [
-        "depth_image", "label_image", "camera_pose",
+        "depth_image",
+        "label_image",
+        "camera_pose",
     ]
     outputs = [system.get_output_port(i) for i in range(system.num_output_ports())]
     assert [port.get_name() for port in outputs] == ["point_cloud_C", "point_cloud_W", "X_WC", "warning"]
@@ -113,9 +114,7 @@ def test_fewer_valid_pixels_are_up_sampled_by_repetition():
     assert set(counts.tolist()) == {3, 4}  # 4096 = 3 * 1200 + 496
     v, u = np.mgrid[rows, cols]
     expected = np.column_stack([(u.ravel() - CX) * 0.9 / FX, (v.ravel() - CY) * 0.9 / FY])
-    np.testing.assert_allclose(
-        np.sort(unique[:, 0]), np.sort(expected[:, 0]), atol=1e-6
-    )
+    np.testing.assert_allclose(np.sort(unique[:, 0]), np.sort(expected[:, 0]), atol=1e-6)
 
 
 def test_normals_point_at_the_camera_for_a_facing_plane():
@@ -172,9 +171,7 @@ def test_world_cloud_is_the_camera_cloud_moved_by_X_WC():
     cloud_C, cloud_W, _, _ = evaluate(system, depth_image, label_image, X_WB)
     X_WC = X_WB.multiply(X_BC)
     np.testing.assert_allclose(cloud_W.xyzs(), X_WC.multiply(cloud_C.xyzs().astype(float)), atol=1e-5)
-    np.testing.assert_allclose(
-        cloud_W.normals(), X_WC.rotation().matrix() @ cloud_C.normals(), atol=1e-5
-    )
+    np.testing.assert_allclose(cloud_W.normals(), X_WC.rotation().matrix() @ cloud_C.normals(), atol=1e-5)
 
 
 def test_unconnected_camera_pose_means_identity():
@@ -207,8 +204,11 @@ def test_noise_is_deterministic_given_the_seed():
     depth_image, label_image = make_images(z=0.7)
     noise = DepthNoiseConfig.realsense_d435()
     clouds = [
-        evaluate(SegmentedCloudExtractor(CAMERA_INFO, [TARGET], noise=noise, seed=seed),
-                 depth_image, label_image)[0].xyzs().copy()
+        evaluate(
+            SegmentedCloudExtractor(CAMERA_INFO, [TARGET], noise=noise, seed=seed), depth_image, label_image
+        )[0]
+        .xyzs()
+        .copy()
         for seed in (5, 5, 6)
     ]
     np.testing.assert_array_equal(clouds[0], clouds[1])
@@ -219,8 +219,12 @@ def test_noise_is_deterministic_given_the_seed():
 
 def test_noise_sigma_grows_with_depth_through_the_system():
     noise = DepthNoiseConfig(
-        enabled=True, quantization="none", edge_dropout_probability=0.0,
-        random_dropout_probability=0.0, sigma_base_m=0.001, sigma_quadratic_per_m=0.003,
+        enabled=True,
+        quantization="none",
+        edge_dropout_probability=0.0,
+        random_dropout_probability=0.0,
+        sigma_base_m=0.001,
+        sigma_quadratic_per_m=0.003,
     )
     system = SegmentedCloudExtractor(CAMERA_INFO, [TARGET], noise=noise, seed=1)
     spread = []
@@ -261,15 +265,20 @@ def test_rendered_box_front_face_lands_on_the_box_in_world(X_BD):
     # slightly above the box centre so only the front face x = 0.1 is visible.
     X_WB = RigidTransform(RollPitchYaw(-np.pi / 2, 0.0, np.pi / 2), [1.0, 0.0, 0.25])
     config = CameraConfig(
-        width=320, height=240, name="front", rgb=False, depth=True, label=True,
-        renderer_class="RenderEngineVtk", X_PB=Transform(X_WB),
-        X_BC=Transform(X_BD), X_BD=Transform(X_BD),
+        width=320,
+        height=240,
+        name="front",
+        rgb=False,
+        depth=True,
+        label=True,
+        renderer_class="RenderEngineVtk",
+        X_PB=Transform(X_WB),
+        X_BC=Transform(X_BD),
+        X_BD=Transform(X_BD),
     )
     ApplyCameraConfig(config=config, builder=builder)
     sensor = builder.GetSubsystemByName("rgbd_sensor_front")
-    extractor = builder.AddSystem(
-        SegmentedCloudExtractor.FromRgbdSensor(sensor, [int(box.index())])
-    )
+    extractor = builder.AddSystem(SegmentedCloudExtractor.FromRgbdSensor(sensor, [int(box.index())]))
     builder.Connect(sensor.depth_image_32F_output_port(), extractor.GetInputPort("depth_image"))
     builder.Connect(sensor.label_image_output_port(), extractor.GetInputPort("label_image"))
     builder.Connect(sensor.body_pose_in_world_output_port(), extractor.GetInputPort("camera_pose"))

@@ -2,13 +2,18 @@
 
 import numpy as np
 import pytest
-from pydrake.geometry import Box, ProximityProperties
-from pydrake.math import RigidTransform, RollPitchYaw
-from pydrake.multibody.parsing import AddModel, AddWeld, ModelDirective, ModelDirectives, ProcessModelDirectives
+from pydrake.geometry import AddContactMaterial, Box, ProximityProperties
+from pydrake.math import RigidTransform
+from pydrake.multibody.parsing import (
+    AddModel,
+    AddWeld,
+    ModelDirective,
+    ModelDirectives,
+    ProcessModelDirectives,
+)
 from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.geometry import AddContactMaterial
 
 from aograsp_drake import gripper_model
 from aograsp_drake.diagram import MakeEpisodeDiagram
@@ -82,13 +87,19 @@ def test_gripper_open_close_open_strokes_80mm():
 def _gripper_and_box_diagram(grip_force: float, box_width: float):
     """The gripper alone, fingers pointing down, around a fixed box of `box_width` along y_G."""
     builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(time_step=0.001, discrete_contact_approximation="similar"), builder)
+    plant, scene_graph = AddMultibodyPlant(
+        MultibodyPlantConfig(time_step=0.001, discrete_contact_approximation="similar"), builder
+    )
     X_WBase = make_transform([0.0, 0.0, 0.5], rpy_deg=[180.0, 0.0, 0.0])
     ProcessModelDirectives(
         ModelDirectives(
             directives=[
                 ModelDirective(add_model=AddModel(file=gripper_model.PACKAGE_URI, name=GRIPPER)),
-                ModelDirective(add_weld=AddWeld(parent="world", child=f"{GRIPPER}::{gripper_model.BASE_LINK}", X_PC=X_WBase)),
+                ModelDirective(
+                    add_weld=AddWeld(
+                        parent="world", child=f"{GRIPPER}::{gripper_model.BASE_LINK}", X_PC=X_WBase
+                    )
+                ),
             ]
         ),
         plant,
@@ -102,7 +113,9 @@ def _gripper_and_box_diagram(grip_force: float, box_width: float):
     configure_gripper(plant, grip_force)
     plant.Finalize()
     driver = builder.AddSystem(GripperDriver())
-    builder.Connect(driver.get_output_port(), plant.get_desired_state_input_port(plant.GetModelInstanceByName(GRIPPER)))
+    builder.Connect(
+        driver.get_output_port(), plant.get_desired_state_input_port(plant.GetModelInstanceByName(GRIPPER))
+    )
     builder.ExportInput(driver.get_input_port(), "command")
     return builder.Build(), plant
 
@@ -117,7 +130,9 @@ def test_gripper_closes_on_40mm_box_and_squeezes_with_grip_force(grip_force):
     plant_context = plant.GetMyContextFromRoot(context)
     q_left, q_right = plant.GetPositions(plant_context)
     # The silicone pads give a little under the squeeze (PAD_STIFFNESS), about 1 mm at 100 N.
-    assert gripper_model.opening_from_travel(q_left, q_right) == pytest.approx(0.040 - 2 * grip_force / gripper_model.PAD_STIFFNESS, abs=1e-3)
+    assert gripper_model.opening_from_travel(q_left, q_right) == pytest.approx(
+        0.040 - 2 * grip_force / gripper_model.PAD_STIFFNESS, abs=1e-3
+    )
     contact_results = plant.get_contact_results_output_port().Eval(plant_context)
     left_pad = plant.GetBodyByName("left_finger").index()
     squeeze = 0.0

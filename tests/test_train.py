@@ -33,8 +33,13 @@ NUM_POINTS = 256
 def handle_cloud(rng: np.random.Generator, num_points: int = NUM_POINTS) -> tuple[np.ndarray, np.ndarray]:
     """A door plane 1 m in front of the camera with a handle blob sticking out towards it."""
     num_handle = num_points // 8
-    door = np.column_stack([rng.uniform(-0.2, 0.2, num_points - num_handle), rng.uniform(-0.25, 0.25, num_points - num_handle),
-                            np.full(num_points - num_handle, 1.0)])
+    door = np.column_stack(
+        [
+            rng.uniform(-0.2, 0.2, num_points - num_handle),
+            rng.uniform(-0.25, 0.25, num_points - num_handle),
+            np.full(num_points - num_handle, 1.0),
+        ]
+    )
     handle_centre = np.array([rng.uniform(0.1, 0.15), rng.uniform(-0.05, 0.05), 0.96])
     handle = handle_centre + rng.normal(0.0, 0.012, size=(num_handle, 3))
     points = np.concatenate([door, handle]).astype(np.float32)
@@ -53,14 +58,23 @@ class HandleBlobDataset(torch.utils.data.Dataset):
         for index in range(count):
             points, heatmap = handle_cloud(rng)
             if mode == "finetune":
-                self.items.append({"points": points, "heatmap": heatmap, "binary": (heatmap > 0.5).astype(np.float32),
-                                   "instance": f"synthetic_{index}", "category": "Box",
-                                   "state": "closed" if index % 2 else "open"})
+                self.items.append(
+                    {
+                        "points": points,
+                        "heatmap": heatmap,
+                        "binary": (heatmap > 0.5).astype(np.float32),
+                        "instance": f"synthetic_{index}",
+                        "category": "Box",
+                        "state": "closed" if index % 2 else "open",
+                    }
+                )
             else:  # a second "view": the same points shifted and re-ordered, matched by index
                 order = rng.permutation(len(points))
                 points_b = points[order] + np.array([0.02, -0.01, 0.05], dtype=np.float32)
                 matches = np.stack([order, np.arange(len(points))], axis=1).astype(np.int64)
-                self.items.append({"points_a": points, "points_b": points_b, "matches": matches[: len(points) // 2]})
+                self.items.append(
+                    {"points_a": points, "points_b": points_b, "matches": matches[: len(points) // 2]}
+                )
 
     def __len__(self):
         return len(self.items)
@@ -70,9 +84,20 @@ class HandleBlobDataset(torch.utils.data.Dataset):
 
 
 def small_config(tmp_path, mode="finetune", **overrides) -> TrainConfig:
-    settings = dict(mode=mode, data=str(tmp_path / "no_data"), out=str(tmp_path / "run"), batch_size=2,
-                    num_points=NUM_POINTS, lr=1e-3, log_every=1, progress=False, threads=2, checkpoint_minutes=60.0,
-                    val_max_clouds=2, contrastive=False)
+    settings = dict(
+        mode=mode,
+        data=str(tmp_path / "no_data"),
+        out=str(tmp_path / "run"),
+        batch_size=2,
+        num_points=NUM_POINTS,
+        lr=1e-3,
+        log_every=1,
+        progress=False,
+        threads=2,
+        checkpoint_minutes=60.0,
+        val_max_clouds=2,
+        contrastive=False,
+    )
     settings.update(overrides)
     return TrainConfig(**settings)
 
@@ -139,7 +164,9 @@ def test_metrics_with_nothing_predicted_or_positive():
     metrics = point_score_metrics(torch.zeros(1, 5), torch.zeros(1, 5))
     assert metrics["fscore"] == 0.0 and metrics["accuracy"] == 1.0 and metrics["top1_positive_rate"] == 0.0
     assert math.isnan(PointScoreMetrics().compute()["fscore"])
-    assert math.isnan(metrics["average_precision"]) and math.isnan(metrics["best_fscore"])  # no positive point
+    assert math.isnan(metrics["average_precision"]) and math.isnan(
+        metrics["best_fscore"]
+    )  # no positive point
     perfect = point_score_metrics(torch.tensor([[0.2, 0.1, 0.0]]), torch.tensor([[1.0, 0.0, 0.0]]))
     assert perfect["average_precision"] == 1.0 and perfect["best_fscore"] == 1.0 and perfect["fscore"] == 0.0
 
@@ -245,8 +272,9 @@ def test_balanced_categories_are_drawn_equally_often():
 
 def test_a_run_ending_at_its_step_limit_validates_its_final_weights(tmp_path):
     config = small_config(tmp_path, epochs=50, max_steps=3)  # 8 items, batch 2: no epoch ends
-    summary = train(config, HandleBlobDataset(8, "finetune"), {"val": HandleBlobDataset(1, "finetune", seed=5)},
-                    log=quiet)
+    summary = train(
+        config, HandleBlobDataset(8, "finetune"), {"val": HandleBlobDataset(1, "finetune", seed=5)}, log=quiet
+    )
     assert summary["step"] == 3 and summary["epoch"] == 0
     with (tmp_path / "run" / "metrics.csv").open(newline="") as stream:
         assert [int(r["step"]) for r in csv.DictReader(stream) if r["val_fscore"]] == [3]
@@ -256,8 +284,13 @@ def test_a_run_ending_at_its_step_limit_validates_its_final_weights(tmp_path):
 def test_finetune_smoke_training_reduces_the_loss_and_writes_loadable_checkpoints(tmp_path):
     losses = []
     config = small_config(tmp_path, epochs=2)  # 4 items, batch 2: 4 steps (contrastive: see pretrain test)
-    summary = train(config, HandleBlobDataset(4, "finetune"), {"val": HandleBlobDataset(1, "finetune", seed=5)},
-                    log=quiet, step_callback=lambda step, values: losses.append(values))
+    summary = train(
+        config,
+        HandleBlobDataset(4, "finetune"),
+        {"val": HandleBlobDataset(1, "finetune", seed=5)},
+        log=quiet,
+        step_callback=lambda step, values: losses.append(values),
+    )
     assert summary["step"] == 4 and summary["epoch"] == 2
     assert all(set(values) == {"loss", "mse"} for values in losses)
     first, last = np.mean([v["loss"] for v in losses[:2]]), np.mean([v["loss"] for v in losses[-2:]])
@@ -294,9 +327,12 @@ def test_resume_continues_from_the_saved_step_exactly(tmp_path):
     first_part = small_config(tmp_path, out=str(tmp_path / "split"), max_steps=2, batch_size=1)
     assert train(first_part, items, {}, log=quiet)["step"] == 2
     steps_after_resume = []
-    resumed = small_config(tmp_path, out=str(tmp_path / "split"), max_steps=3, resume=True, lr=5.0,
-                           batch_size=1)  # lr is a training setting: the saved one is kept
-    summary = train(resumed, items, {}, log=quiet, step_callback=lambda step, values: steps_after_resume.append(step))
+    resumed = small_config(
+        tmp_path, out=str(tmp_path / "split"), max_steps=3, resume=True, lr=5.0, batch_size=1
+    )  # lr is a training setting: the saved one is kept
+    summary = train(
+        resumed, items, {}, log=quiet, step_callback=lambda step, values: steps_after_resume.append(step)
+    )
     assert steps_after_resume == [3] and summary["step"] == 3 and summary["epoch"] == 1
     assert torch.load(tmp_path / "split" / "train_state.pt", weights_only=False)["batch_in_epoch"] == 0
     straight = torch.load(tmp_path / "straight" / "train_state.pt", weights_only=False)
@@ -317,8 +353,12 @@ def test_resume_of_a_run_saved_before_a_setting_existed_uses_its_default(tmp_pat
     del state["config"]["closed_weight"]  # as in runs saved before the setting was added
     torch.save(state, state_path)
     messages = []
-    summary = train(small_config(tmp_path, max_steps=2, batch_size=1, resume=True, closed_weight=3.0), items, {},
-                    log=messages.append)
+    summary = train(
+        small_config(tmp_path, max_steps=2, batch_size=1, resume=True, closed_weight=3.0),
+        items,
+        {},
+        log=messages.append,
+    )
     assert summary["step"] == 2
     assert torch.load(state_path, weights_only=False)["config"]["closed_weight"] == 1.0
     assert any("keeping the saved closed_weight" in message for message in messages)
@@ -327,15 +367,33 @@ def test_resume_of_a_run_saved_before_a_setting_existed_uses_its_default(tmp_pat
 def test_pretrain_siamese_runs_and_init_feeds_finetuning(tmp_path):
     pretrain_values = []
     config = small_config(tmp_path, mode="pretrain", out=str(tmp_path / "pre"), max_steps=2, batch_size=1)
-    summary = train(config, HandleBlobDataset(2, "pretrain"), {"val": HandleBlobDataset(1, "pretrain", seed=3)},
-                    log=quiet, step_callback=lambda step, values: pretrain_values.append(values))
+    summary = train(
+        config,
+        HandleBlobDataset(2, "pretrain"),
+        {"val": HandleBlobDataset(1, "pretrain", seed=3)},
+        log=quiet,
+        step_callback=lambda step, values: pretrain_values.append(values),
+    )
     assert summary["step"] == 2 and all(set(v) == {"loss", "hc"} and v["loss"] > 0 for v in pretrain_values)
     pretrained, _ = load_pointscore_checkpoint(tmp_path / "pre" / "best.pt")
     finetune_values = []
-    finetune = small_config(tmp_path, out=str(tmp_path / "fine"), init=str(tmp_path / "pre"), max_steps=1, lr=0.0,
-                            weight_decay=0.0, batch_size=1, contrastive=True)
-    train(finetune, HandleBlobDataset(1, "finetune"), {}, log=quiet,
-          step_callback=lambda step, values: finetune_values.append(values))
+    finetune = small_config(
+        tmp_path,
+        out=str(tmp_path / "fine"),
+        init=str(tmp_path / "pre"),
+        max_steps=1,
+        lr=0.0,
+        weight_decay=0.0,
+        batch_size=1,
+        contrastive=True,
+    )
+    train(
+        finetune,
+        HandleBlobDataset(1, "finetune"),
+        {},
+        log=quiet,
+        step_callback=lambda step, values: finetune_values.append(values),
+    )
     # Contrastive fine-tuning: 3 L_HC + 1 L_MSE on two augmented copies of the cloud.
     (values,) = finetune_values
     assert values["loss"] == pytest.approx(3 * values["hc"] + values["mse"], rel=1e-5) and values["hc"] > 0
@@ -346,16 +404,30 @@ def test_pretrain_siamese_runs_and_init_feeds_finetuning(tmp_path):
     # The loss weights are settings of the run.
     weighted_values = []
     weighted = dataclasses.replace(finetune, out=str(tmp_path / "weighted"), hc_weight=0.5, mse_weight=40.0)
-    train(weighted, HandleBlobDataset(1, "finetune"), {}, log=quiet,
-          step_callback=lambda step, values: weighted_values.append(values))
+    train(
+        weighted,
+        HandleBlobDataset(1, "finetune"),
+        {},
+        log=quiet,
+        step_callback=lambda step, values: weighted_values.append(values),
+    )
     (values,) = weighted_values
     assert values["loss"] == pytest.approx(0.5 * values["hc"] + 40.0 * values["mse"], rel=1e-5)
 
 
 def test_cli_reports_a_missing_dataset_clearly(tmp_path):
-    result = run_cli("aograsp_drake.train", "finetune", "--data", str(tmp_path / "absent"), "--out", str(tmp_path / "run"),
-                     timeout=120)
+    result = run_cli(
+        "aograsp_drake.train",
+        "finetune",
+        "--data",
+        str(tmp_path / "absent"),
+        "--out",
+        str(tmp_path / "run"),
+        timeout=120,
+    )
     assert result.returncode == 2
-    assert "error:" in result.stderr and ("not a directory" in result.stderr or "AOGraspDataset" in result.stderr)
+    assert "error:" in result.stderr and (
+        "not a directory" in result.stderr or "AOGraspDataset" in result.stderr
+    )
     with pytest.raises(TrainingError, match="no train_state.pt"):
         train(small_config(tmp_path, resume=True), HandleBlobDataset(1, "finetune"), {}, log=quiet)

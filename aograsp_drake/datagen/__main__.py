@@ -10,13 +10,20 @@ from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, SPLITS
 def make_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m aograsp_drake.datagen", description=__doc__)
     parser.add_argument("--split", choices=SPLITS, default="train")
-    parser.add_argument("--categories", default=None,
-                        help="comma-separated; default: all of the split's (train/val: Box,Dishwasher,Microwave,"
-                             "Safe,TrashCan; test: Oven,StorageFurniture)")
+    parser.add_argument(
+        "--categories",
+        default=None,
+        help="comma-separated; default: all of the split's (train/val: Box,Dishwasher,Microwave,"
+        "Safe,TrashCan; test: Oven,StorageFurniture)",
+    )
     parser.add_argument("--instances-per-category", type=int, required=True)
-    parser.add_argument("--first-instance", type=int, default=0, help="index of the first instance in the split's seed range")
+    parser.add_argument(
+        "--first-instance", type=int, default=0, help="index of the first instance in the split's seed range"
+    )
     parser.add_argument("--out", required=True)
-    parser.add_argument("--states", type=int, default=10, help="per instance: 1 closed + (states - 1) random open")
+    parser.add_argument(
+        "--states", type=int, default=10, help="per instance: 1 closed + (states - 1) random open"
+    )
     parser.add_argument("--views", type=int, default=20, help="camera viewpoints per state")
     parser.add_argument("--trials-per-state", type=int, default=300)
     parser.add_argument("--noise", default="realsense_d435", choices=["realsense_d435", "zed2", "none"])
@@ -37,12 +44,32 @@ def main(argv=None) -> int:
     args = make_parser().parse_args(argv)
     categories = args.categories.split(",") if args.categories else list(SPLIT_CATEGORIES[args.split])
     views = ViewConfig(num_views=args.views, width=args.width, height=args.height, noise=args.noise)
-    units = plan_units(args.out, args.split, categories, args.instances_per_category, args.states, args.views,
-                       args.trials_per_state, args.seed, args.first_instance, views=views)
-    run_config = dict(split=args.split, categories=categories, instances_per_category=args.instances_per_category,
-                      first_instance=args.first_instance, states=args.states, trials_per_state=args.trials_per_state,
-                      seed=args.seed, views=dc.asdict(views), sampling=dc.asdict(units[0].sampling))
-    generate(units, run_config, args.workers, args.backend, args.ray_address, show_progress=not args.no_progress)
+    units = plan_units(
+        args.out,
+        args.split,
+        categories,
+        args.instances_per_category,
+        args.states,
+        args.views,
+        args.trials_per_state,
+        args.seed,
+        args.first_instance,
+        views=views,
+    )
+    run_config = dict(
+        split=args.split,
+        categories=categories,
+        instances_per_category=args.instances_per_category,
+        first_instance=args.first_instance,
+        states=args.states,
+        trials_per_state=args.trials_per_state,
+        seed=args.seed,
+        views=dc.asdict(views),
+        sampling=dc.asdict(units[0].sampling),
+    )
+    generate(
+        units, run_config, args.workers, args.backend, args.ray_address, show_progress=not args.no_progress
+    )
     return 0
 
 

@@ -39,7 +39,9 @@ class AOGraspDataset(Dataset):
         self.shards = [s for s in manifest["shards"] if s["split"] == split]
         # (shard number, cloud or pair number) per item.
         counts = [s["clouds"] if mode == "finetune" else s["pairs"] for s in self.shards]
-        self._items = np.array([(i, j) for i, n in enumerate(counts) for j in range(n)], dtype=np.int64).reshape(-1, 2)
+        self._items = np.array(
+            [(i, j) for i, n in enumerate(counts) for j in range(n)], dtype=np.int64
+        ).reshape(-1, 2)
         self._cache: collections.OrderedDict = collections.OrderedDict()
 
     def __len__(self) -> int:
@@ -76,15 +78,24 @@ class AOGraspDataset(Dataset):
         shard_number, j = (int(x) for x in self._items[index])
         shard = self.shards[shard_number]
         if self.mode == "finetune":
-            return self._convert(dict(
-                points=np.array(self._array(shard_number, "points_C")[j], dtype=np.float32),
-                heatmap=np.array(self._array(shard_number, "heatmap")[j], dtype=np.float32),
-                binary=np.array(self._array(shard_number, "binary")[j], dtype=np.float32),
-                instance=shard["instance"], category=shard["category"], state=shard["state"],
-            ))
+            return self._convert(
+                dict(
+                    points=np.array(self._array(shard_number, "points_C")[j], dtype=np.float32),
+                    heatmap=np.array(self._array(shard_number, "heatmap")[j], dtype=np.float32),
+                    binary=np.array(self._array(shard_number, "binary")[j], dtype=np.float32),
+                    instance=shard["instance"],
+                    category=shard["category"],
+                    state=shard["state"],
+                )
+            )
         a, b = (int(x) for x in self._array(shard_number, "pairs")[j])
         offsets = self._array(shard_number, "match_offsets")
-        matches = self._array(shard_number, "matches")[offsets[j]:offsets[j + 1]].astype(np.int64)
+        matches = self._array(shard_number, "matches")[offsets[j] : offsets[j + 1]].astype(np.int64)
         points = self._array(shard_number, "points_C")
-        return self._convert(dict(points_a=np.array(points[a], dtype=np.float32),
-                                  points_b=np.array(points[b], dtype=np.float32), matches=matches))
+        return self._convert(
+            dict(
+                points_a=np.array(points[a], dtype=np.float32),
+                points_b=np.array(points[b], dtype=np.float32),
+                matches=matches,
+            )
+        )

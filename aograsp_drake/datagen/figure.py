@@ -16,8 +16,9 @@ import numpy as np
 from aograsp_drake.datagen.storage import load_manifest
 
 
-def pick_clouds(root: Path, group=lambda entry: (entry["category"], entry["state"]),
-                splits=None) -> list[tuple[str, np.ndarray, np.ndarray]]:
+def pick_clouds(
+    root: Path, group=lambda entry: (entry["category"], entry["state"]), splits=None
+) -> list[tuple[str, np.ndarray, np.ndarray]]:
     """Per group of shards (default: category and state), the cloud with the most heat:
     (title, points_C, heatmap), sorted by group. `splits`: only these splits (default: all)."""
     manifest = load_manifest(root)
@@ -53,12 +54,17 @@ def main(argv=None) -> int:
     figure, axes = plt.subplots(rows, args.columns, figsize=(3.2 * args.columns, 3.0 * rows), squeeze=False)
     for ax, (title, points_C, heat) in zip(axes.ravel(), clouds):
         order = np.argsort(heat)  # hot points drawn last, on top
-        ax.scatter(points_C[order, 0], -points_C[order, 1], c=heat[order], s=1.5, cmap="coolwarm", vmin=0, vmax=1)
+        ax.scatter(
+            points_C[order, 0], -points_C[order, 1], c=heat[order], s=1.5, cmap="coolwarm", vmin=0, vmax=1
+        )
         ax.set_title(f"{title} (max {heat.max():.2f})", fontsize=8)
         ax.set_aspect("equal")
     for ax in axes.ravel():
         ax.axis("off")
-    figure.suptitle("pseudo-ground-truth heatmaps (k=15, λ+=2, λ−=0, r=4 cm, normalised by labels within r), camera view", fontsize=10)
+    figure.suptitle(
+        "pseudo-ground-truth heatmaps (k=15, λ+=2, λ−=0, r=4 cm, normalised by labels within r), camera view",
+        fontsize=10,
+    )
     figure.tight_layout()
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(args.out, dpi=110)

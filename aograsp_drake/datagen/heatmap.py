@@ -90,8 +90,14 @@ def pseudo_gt_heatmap(
 
 def heatmap_parameters() -> dict:
     """The heatmap settings a shard records (and the relabeller compares against)."""
-    return dict(k=HEATMAP_K, lambda_pos=LAMBDA_POS, lambda_neg=LAMBDA_NEG, radius=HEATMAP_RADIUS,
-                normalization=HEATMAP_NORMALIZATION, visible_distance=VISIBLE_DISTANCE)
+    return dict(
+        k=HEATMAP_K,
+        lambda_pos=LAMBDA_POS,
+        lambda_neg=LAMBDA_NEG,
+        radius=HEATMAP_RADIUS,
+        normalization=HEATMAP_NORMALIZATION,
+        visible_distance=VISIBLE_DISTANCE,
+    )
 
 
 def near_mask(points, targets, distance: float = VISIBLE_DISTANCE) -> np.ndarray:
@@ -116,9 +122,15 @@ def visible_grasps(points, grasp_points, distance: float = VISIBLE_DISTANCE) -> 
     return np.flatnonzero(near_mask(grasp_points, points, distance)).astype(np.int64)
 
 
-def mutual_correspondences(points_a_W, points_b_W, tolerance: float = 0.005, max_matches: int = 512,
-                           rng: np.random.Generator | None = None, tree_a: cKDTree | None = None,
-                           tree_b: cKDTree | None = None) -> np.ndarray:
+def mutual_correspondences(
+    points_a_W,
+    points_b_W,
+    tolerance: float = 0.005,
+    max_matches: int = 512,
+    rng: np.random.Generator | None = None,
+    tree_a: cKDTree | None = None,
+    tree_b: cKDTree | None = None,
+) -> np.ndarray:
     """(K, 2) int64 index pairs (into a, into b) of the same physical points seen in two views:
     mutual nearest neighbours in world coordinates closer than `tolerance`. More than
     `max_matches` are thinned to a random subset (rng; default seed 0), sorted by index in a.

@@ -22,7 +22,13 @@ import numpy as np
 from aograsp_drake.datagen import DATAGEN_VERSION
 from aograsp_drake.datagen.heatmap import heatmap_parameters, pseudo_gt_heatmap
 from aograsp_drake.datagen.storage import (
-    MANIFEST_NAME, clean_temporaries, load_manifest, read_shard, shard_info, write_json_atomic, write_npz_atomic,
+    MANIFEST_NAME,
+    clean_temporaries,
+    load_manifest,
+    read_shard,
+    shard_info,
+    write_json_atomic,
+    write_npz_atomic,
 )
 
 
@@ -63,14 +69,18 @@ def relabel(root, show_progress: bool = True) -> int:
         raise FileNotFoundError(f"{len(missing)} shards in the manifest are missing, e.g. {missing[0]}")
     from rich.progress import track
 
-    changed = sum(relabel_shard(f) for f in track(files, description="relabelling shards", disable=not show_progress))
+    changed = sum(
+        relabel_shard(f) for f in track(files, description="relabelling shards", disable=not show_progress)
+    )
     manifest.update(datagen_version=DATAGEN_VERSION, heatmap=heatmap_parameters())
     write_json_atomic(root / MANIFEST_NAME, manifest)
     return changed
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m aograsp_drake.datagen.relabel", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m aograsp_drake.datagen.relabel", description=__doc__.splitlines()[0]
+    )
     parser.add_argument("data", help="a generated data set directory (with manifest.json)")
     parser.add_argument("--no-progress", action="store_true")
     args = parser.parse_args(argv)

@@ -12,7 +12,11 @@ from __future__ import annotations
 
 import numpy as np
 from pydrake.geometry import (
-    ClippingRange, ColorRenderCamera, DepthRange, DepthRenderCamera, RenderCameraCore,
+    ClippingRange,
+    ColorRenderCamera,
+    DepthRange,
+    DepthRenderCamera,
+    RenderCameraCore,
 )
 from pydrake.math import RigidTransform
 from pydrake.systems.sensors import CameraInfo
@@ -28,15 +32,21 @@ class StateCamera:
         builder, plant, scene_graph, instance = object_scene_builder(files)
         self._diagram = builder.Build()
         self._context = self._diagram.CreateDefaultContext()
-        set_joint_positions(plant, plant.GetMyMutableContextFromRoot(self._context), instance, joint_positions)
+        set_joint_positions(
+            plant, plant.GetMyMutableContextFromRoot(self._context), instance, joint_positions
+        )
         self._scene_graph = scene_graph
-        self._query = scene_graph.get_query_output_port().Eval(scene_graph.GetMyContextFromRoot(self._context))
+        self._query = scene_graph.get_query_output_port().Eval(
+            scene_graph.GetMyContextFromRoot(self._context)
+        )
         self._world_frame = scene_graph.world_frame_id()
         info = CameraInfo(width, height, fov_y)
         core = RenderCameraCore(RENDERER, info, ClippingRange(0.05, 20.0), RigidTransform())
         self._depth_camera = DepthRenderCamera(core, DepthRange(0.06, 19.0))
         self._color_camera = ColorRenderCamera(core, False)
-        self.intrinsics = PinholeIntrinsics(fx=info.focal_x(), fy=info.focal_y(), cx=info.center_x(), cy=info.center_y())
+        self.intrinsics = PinholeIntrinsics(
+            fx=info.focal_x(), fy=info.focal_y(), cx=info.center_x(), cy=info.center_y()
+        )
         # The label of a pixel is the body index of the geometry's frame.
         self.object_labels = [int(b) for b in plant.GetBodyIndices(instance)]
 

@@ -15,8 +15,8 @@ Orientations (G as in docs/conventions.md: +z_G approach, +y_G closing axis):
 - `handle`: the metadata handle frame (approach -normal, close across the grip), jittered
   along the grip, in position and roll.
 The TCP goes at the surface point moved along the approach by `push_in_range` (pushed in, the
-pads' centres straddle thin parts; a little out, fingertips pinch protruding parts); the *grasp point* recorded for the heatmap is the
-surface point itself, where the cloud's points are.
+pads' centres straddle thin parts; a little out, fingertips pinch protruding parts); the *grasp
+point* recorded for the heatmap is the surface point itself, where the cloud's points are.
 """
 
 from __future__ import annotations
@@ -106,7 +106,9 @@ def frames_from_axes(p_OG: np.ndarray, z_G: np.ndarray, y_hint: np.ndarray) -> n
     return X
 
 
-def thin_directions(query_points: np.ndarray, normals: np.ndarray, dense_points: np.ndarray, k: int) -> np.ndarray:
+def thin_directions(
+    query_points: np.ndarray, normals: np.ndarray, dense_points: np.ndarray, k: int
+) -> np.ndarray:
     """Per query point, the tangent direction across which the local surface is thinnest: the
     tangent direction perpendicular to the neighbourhood's longest principal axis (across a
     bar, across a panel's thickness at its rim). Arbitrary on isotropic patches."""
@@ -151,8 +153,15 @@ def _orient_surface_grasps(points, normals, closing, rng, config: SamplingConfig
     """Poses and orientation names for surface points with outward normals and a preferred
     closing direction (tangent)."""
     n = len(points)
-    mode = rng.choice(3, size=n, p=[config.aligned_fraction, config.pinch_fraction,
-                                    1.0 - config.aligned_fraction - config.pinch_fraction])
+    mode = rng.choice(
+        3,
+        size=n,
+        p=[
+            config.aligned_fraction,
+            config.pinch_fraction,
+            1.0 - config.aligned_fraction - config.pinch_fraction,
+        ],
+    )
     approach = -normals
     y_hint = closing.copy()
     # aligned: roll jitter about the approach.
@@ -164,8 +173,11 @@ def _orient_surface_grasps(points, normals, closing, rng, config: SamplingConfig
     tangent = _rotate(_any_perpendicular(normals), normals, rng.uniform(0, 2 * np.pi, size=n))
     tilt = np.radians(config.max_tilt_deg) * np.sqrt(rng.uniform(size=n))
     approach[random] = _rotate(approach[random], tangent[random], tilt[random])
-    y_hint[random] = _rotate(_any_perpendicular(approach[random]), _normalise(approach[random]),
-                             rng.uniform(0, 2 * np.pi, size=random.sum()))
+    y_hint[random] = _rotate(
+        _any_perpendicular(approach[random]),
+        _normalise(approach[random]),
+        rng.uniform(0, 2 * np.pi, size=random.sum()),
+    )
     # pinch: close along the normal, approach in the tangent plane (toward a random side).
     pinch = mode == 1
     approach[pinch] = tangent[pinch]
@@ -188,8 +200,13 @@ def _split_counts(total: int, shares: dict[str, float]) -> dict[str, int]:
     return counts
 
 
-def sample_grasps(surface_O: trimesh.Trimesh, handles_O: list[dict], rng: np.random.Generator,
-                  config: SamplingConfig | None = None, part_boxes_O: list | None = None) -> GraspCandidates:
+def sample_grasps(
+    surface_O: trimesh.Trimesh,
+    handles_O: list[dict],
+    rng: np.random.Generator,
+    config: SamplingConfig | None = None,
+    part_boxes_O: list | None = None,
+) -> GraspCandidates:
     """`config.num_grasps` candidates on `surface_O` (the object's surface in its joint state,
     frame O). `handles_O`: dicts with `center`, `normal`, `grasp_axis`, `length` already moved
     with their parts (see `posed_handles`); `part_boxes_O`: (X_OB 4x4, size (3,)) boxes of the
@@ -202,11 +219,15 @@ def sample_grasps(surface_O: trimesh.Trimesh, handles_O: list[dict], rng: np.ran
     dense_tree = cKDTree(dense_points)
 
     has_edges = len(surface_O.face_adjacency) > 0 and bool(
-        (surface_O.face_adjacency_angles > np.radians(config.edge_angle_deg)).any())
-    shares = {"uniform": config.uniform_fraction, "edge": config.edge_fraction if has_edges else 0.0,
-              "part_edge": config.part_edge_fraction if part_boxes_O else 0.0,
-              "handle": 0.5 * config.handle_fraction if handles_O else 0.0,
-              "handle_region": 0.5 * config.handle_fraction if handles_O else 0.0}
+        (surface_O.face_adjacency_angles > np.radians(config.edge_angle_deg)).any()
+    )
+    shares = {
+        "uniform": config.uniform_fraction,
+        "edge": config.edge_fraction if has_edges else 0.0,
+        "part_edge": config.part_edge_fraction if part_boxes_O else 0.0,
+        "handle": 0.5 * config.handle_fraction if handles_O else 0.0,
+        "handle_region": 0.5 * config.handle_fraction if handles_O else 0.0,
+    }
     counts = _split_counts(config.num_grasps, shares)
 
     poses, surface_points, sources, orientations = [], [], [], []
@@ -236,7 +257,10 @@ def sample_grasps(surface_O: trimesh.Trimesh, handles_O: list[dict], rng: np.ran
     if counts.get("part_edge", 0):
         X, points = _part_edge_grasps(part_boxes_O, counts["part_edge"], rng, config)
         poses.append(X), surface_points.append(points)
-        orientations.append(np.full(len(points), "aligned")), sources.append(np.full(len(points), "part_edge"))
+        (
+            orientations.append(np.full(len(points), "aligned")),
+            sources.append(np.full(len(points), "part_edge")),
+        )
     if counts.get("handle_region", 0):
         centres = np.array([h["center"] for h in handles_O], float)
         near = dense_tree.query_ball_point(centres, r=config.handle_region_radius)
@@ -260,8 +284,11 @@ def sample_grasps(surface_O: trimesh.Trimesh, handles_O: list[dict], rng: np.ran
         along = rng.uniform(-0.4, 0.4, size=n) * length
         p = centre + axis * along[:, None] + rng.normal(0.0, config.handle_position_jitter, size=(n, 3))
         approach = -normal
-        y_hint = _rotate(np.cross(normal, axis), approach,
-                         np.radians(config.handle_roll_jitter_deg) * rng.standard_normal(n))
+        y_hint = _rotate(
+            np.cross(normal, axis),
+            approach,
+            np.radians(config.handle_roll_jitter_deg) * rng.standard_normal(n),
+        )
         poses.append(frames_from_axes(p, approach, y_hint))
         # The grip's surface point: the nearest surface sample to the jittered TCP.
         _, nearest = dense_tree.query(p)
@@ -294,8 +321,17 @@ def _part_edge_grasps(boxes, count, rng, config: SamplingConfig):
                     corner[axis] = -half[axis]
                     corner[others[0]], corner[others[1]] = sa * half[others[0]], sb * half[others[1]]
                     n_a, n_b = sa * R[:, others[0]], sb * R[:, others[1]]
-                    edges.append((R @ corner + p, R[:, axis], 2 * half[axis], n_a, n_b,
-                                  2 * half[others[1]], 2 * half[others[0]]))
+                    edges.append(
+                        (
+                            R @ corner + p,
+                            R[:, axis],
+                            2 * half[axis],
+                            n_a,
+                            n_b,
+                            2 * half[others[1]],
+                            2 * half[others[0]],
+                        )
+                    )
     start = np.array([e[0] for e in edges])
     direction = np.array([e[1] for e in edges])
     length = np.array([e[2] for e in edges])
@@ -358,10 +394,12 @@ def posed_handles(metadata: dict, joint_positions: dict) -> list[dict]:
         X = part_motion(joints[part["joint"]], joint_positions.get(part["joint"], 0.0))
         R, p = X[:3, :3], X[:3, 3]
         for handle in part["handles"]:
-            handles.append(dict(
-                handle,
-                center=(R @ np.asarray(handle["center"], float) + p).tolist(),
-                normal=(R @ np.asarray(handle["normal"], float)).tolist(),
-                grasp_axis=(R @ np.asarray(handle["grasp_axis"], float)).tolist(),
-            ))
+            handles.append(
+                dict(
+                    handle,
+                    center=(R @ np.asarray(handle["center"], float) + p).tolist(),
+                    normal=(R @ np.asarray(handle["normal"], float)).tolist(),
+                    grasp_axis=(R @ np.asarray(handle["grasp_axis"], float)).tolist(),
+                )
+            )
     return handles

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import io
 import json
-import os
 import zipfile
 from pathlib import Path
 
@@ -95,7 +94,7 @@ def load_manifest(root: Path) -> dict | None:
 
 def ragged(offsets: np.ndarray, values: np.ndarray, i: int) -> np.ndarray:
     """Row i of a ragged array stored as (offsets (R+1,), flat values)."""
-    return values[offsets[i]:offsets[i + 1]]
+    return values[offsets[i] : offsets[i + 1]]
 
 
 def pack_ragged(rows: list[np.ndarray], dtype, width: int | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -103,5 +102,9 @@ def pack_ragged(rows: list[np.ndarray], dtype, width: int | None = None) -> tupl
     lengths = [len(r) for r in rows]
     offsets = np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
     shape = (0,) if width is None else (0, width)
-    values = np.concatenate([np.asarray(r, dtype=dtype).reshape((-1,) + shape[1:]) for r in rows]) if rows else np.zeros(shape, dtype)
+    values = (
+        np.concatenate([np.asarray(r, dtype=dtype).reshape((-1,) + shape[1:]) for r in rows])
+        if rows
+        else np.zeros(shape, dtype)
+    )
     return offsets, values.astype(dtype)

@@ -18,8 +18,11 @@ import numpy as np
 
 from aograsp_drake.datagen import DATAGEN_VERSION
 from aograsp_drake.datagen.heatmap import (
-    binary_labels, heatmap_parameters,
-    mutual_correspondences, pseudo_gt_heatmap, visible_grasps,
+    binary_labels,
+    heatmap_parameters,
+    mutual_correspondences,
+    pseudo_gt_heatmap,
+    visible_grasps,
 )
 from aograsp_drake.datagen.sampling import SamplingConfig, posed_handles, posed_part_boxes, sample_grasps
 from aograsp_drake.datagen.storage import pack_ragged, shard_path, write_npz_atomic
@@ -79,8 +82,12 @@ class WorkUnit:
 
     def rng(self, stream: str) -> np.random.Generator:
         """An independent generator per purpose, so e.g. more trials leave the views unchanged."""
-        entropy = [self.seed, self.instance_seed, self.state_index,
-                   int.from_bytes(hashlib.sha256(stream.encode()).digest()[:4], "little")]
+        entropy = [
+            self.seed,
+            self.instance_seed,
+            self.state_index,
+            int.from_bytes(hashlib.sha256(stream.encode()).digest()[:4], "little"),
+        ]
         return np.random.default_rng(np.random.SeedSequence(entropy))
 
 
@@ -103,7 +110,9 @@ def joint_state(metadata: dict, unit: WorkUnit) -> dict[str, float]:
         lower, upper = joint["lower"], joint["upper"]
         fraction = (state[joint["name"]] - lower) / (upper - lower) if upper > lower else 0.0
         if fraction > 0.0:  # opened (closed joints stay exactly closed)
-            state[joint["name"]] = float(lower + (min_fraction + (fraction - min_fraction) * squeeze) * (upper - lower))
+            state[joint["name"]] = float(
+                lower + (min_fraction + (fraction - min_fraction) * squeeze) * (upper - lower)
+            )
     return state
 
 
@@ -147,8 +156,11 @@ def object_surface_O(lab):
 def _noise_config(name: str):
     from aograsp_drake.perception import DepthNoiseConfig
 
-    presets = {"realsense_d435": DepthNoiseConfig.realsense_d435, "zed2": DepthNoiseConfig.zed2,
-               "none": lambda: None}
+    presets = {
+        "realsense_d435": DepthNoiseConfig.realsense_d435,
+        "zed2": DepthNoiseConfig.zed2,
+        "none": lambda: None,
+    }
     if name not in presets:
         raise ValueError(f"noise must be one of {sorted(presets)}, got {name!r}")
     return presets[name]()
@@ -157,11 +169,11 @@ def _noise_config(name: str):
 def run_work_unit(unit_or_dict) -> dict:
     """Labels, renders and writes one object state's shard; returns its summary (counts, plus
     `wall_time` and `trial_time` which are not stored). Deterministic in the unit."""
-    from aograsp_drake.floating_gripper import SUCCESS, FloatingGripperLab
+    from aograsp_drake.datagen.render import StateCamera
+    from aograsp_drake.floating_gripper import FloatingGripperLab
     from aograsp_drake.objects import GENERATOR_VERSION, resolve_object
     from aograsp_drake.objects.viewpoints import posed_bbox, sample_camera_pose
     from aograsp_drake.perception import extract_segmented_cloud
-    from aograsp_drake.datagen.render import StateCamera
 
     unit = unit_or_dict if isinstance(unit_or_dict, WorkUnit) else unit_from_dict(unit_or_dict)
     start = time.perf_counter()
@@ -172,15 +184,21 @@ def run_work_unit(unit_or_dict) -> dict:
     # Grasps and their labels.
     lab = FloatingGripperLab(files, joint_positions)
     surface_O, face_links = object_surface_O(lab)
-    candidates = sample_grasps(surface_O, posed_handles(metadata, joint_positions), unit.rng("grasps"),
-                               dc.replace(unit.sampling, num_grasps=unit.num_trials),
-                               posed_part_boxes(metadata, joint_positions))
+    candidates = sample_grasps(
+        surface_O,
+        posed_handles(metadata, joint_positions),
+        unit.rng("grasps"),
+        dc.replace(unit.sampling, num_grasps=unit.num_trials),
+        posed_part_boxes(metadata, joint_positions),
+    )
     tic = time.perf_counter()
     results = lab.run_trials(candidates.X_OG)
     trial_time = time.perf_counter() - tic
     success = np.array([r.success for r in results], dtype=bool)
     # The surface link each grasp point lies on (where it was sampled), beside the held link.
-    _, _, nearest_face = surface_O.nearest.on_surface(candidates.p_OS) if len(candidates) else (None, None, [])
+    _, _, nearest_face = (
+        surface_O.nearest.on_surface(candidates.p_OS) if len(candidates) else (None, None, [])
+    )
     surface_link = face_links[np.asarray(nearest_face, dtype=np.int64)]
 
     # Views.
@@ -194,8 +212,16 @@ def run_work_unit(unit_or_dict) -> dict:
     for _ in range(views.num_views):
         X_WC = sample_camera_pose(view_rng, bbox_O, fov_y=fov_y, aspect=views.width / views.height)
         depth, label = camera.render(X_WC)
-        cloud = extract_segmented_cloud(depth, label, camera.intrinsics, camera.object_labels, X_WC,
-                                        num_points=views.num_points, noise=noise, rng=noise_rng)
+        cloud = extract_segmented_cloud(
+            depth,
+            label,
+            camera.intrinsics,
+            camera.object_labels,
+            X_WC,
+            num_points=views.num_points,
+            noise=noise,
+            rng=noise_rng,
+        )
         if cloud.is_empty:
             skipped += 1
             continue
@@ -210,23 +236,39 @@ def run_work_unit(unit_or_dict) -> dict:
     from scipy.spatial import cKDTree
 
     trees = [cKDTree(np.asarray(p, dtype=np.float64)) for p in points_W]
-    matches = [mutual_correspondences(points_W[a], points_W[b], views.match_tolerance, views.max_matches, match_rng,
-                                      trees[a], trees[b])
-               for a, b in pairs]
+    matches = [
+        mutual_correspondences(
+            points_W[a], points_W[b], views.match_tolerance, views.max_matches, match_rng, trees[a], trees[b]
+        )
+        for a, b in pairs
+    ]
     match_offsets, match_values = pack_ragged(matches, np.int16, width=2)
 
     outcomes, counts = np.unique([r.outcome for r in results], return_counts=True)
     summary = dict(
-        shard=unit.shard_name, split=unit.split, category=unit.category, instance=unit.object_name,
-        instance_seed=unit.instance_seed, state=unit.state_kind, state_index=unit.state_index,
-        clouds=num_clouds, skipped_views=skipped, pairs=len(pairs), trials=len(results),
-        positives=int(success.sum()), outcomes={str(o): int(c) for o, c in zip(outcomes, counts)},
+        shard=unit.shard_name,
+        split=unit.split,
+        category=unit.category,
+        instance=unit.object_name,
+        instance_seed=unit.instance_seed,
+        state=unit.state_kind,
+        state_index=unit.state_index,
+        clouds=num_clouds,
+        skipped_views=skipped,
+        pairs=len(pairs),
+        trials=len(results),
+        positives=int(success.sum()),
+        outcomes={str(o): int(c) for o, c in zip(outcomes, counts)},
         visible_positives=int(sum(int(success[v].sum()) for v in visible)),
     )
     info = dict(
-        summary, unit_key=unit.key(), unit=dict(dc.asdict(unit), out_dir=None),
-        joint_positions=joint_positions, datagen_version=DATAGEN_VERSION,
-        object_generator_version=GENERATOR_VERSION, object_metadata_name=metadata.get("name"),
+        summary,
+        unit_key=unit.key(),
+        unit=dict(dc.asdict(unit), out_dir=None),
+        joint_positions=joint_positions,
+        datagen_version=DATAGEN_VERSION,
+        object_generator_version=GENERATOR_VERSION,
+        object_metadata_name=metadata.get("name"),
         heatmap=heatmap_parameters(),
     )
     num_points = views.num_points
@@ -236,9 +278,11 @@ def run_work_unit(unit_or_dict) -> dict:
         X_WC=np.array(X_WC_list, dtype=np.float64).reshape(num_clouds, 4, 4),
         heatmap=np.array(heatmaps, dtype=np.float32).reshape(num_clouds, num_points),
         binary=np.array(binaries, dtype=np.uint8).reshape(num_clouds, num_points),
-        visible_offsets=visible_offsets, visible_trials=visible_values,
+        visible_offsets=visible_offsets,
+        visible_trials=visible_values,
         pairs=np.array(pairs, dtype=np.int16).reshape(-1, 2),
-        match_offsets=match_offsets, matches=match_values,
+        match_offsets=match_offsets,
+        matches=match_values,
         trial_X_OG=candidates.X_OG.astype(np.float64),
         trial_point_O=candidates.p_OS.astype(np.float64),
         trial_success=success,
@@ -246,7 +290,8 @@ def run_work_unit(unit_or_dict) -> dict:
         trial_part_link=np.array([r.part_link for r in results], dtype="<U64"),
         trial_joint_displacement=np.array([r.joint_displacement for r in results], dtype=np.float64),
         trial_surface_link=surface_link.astype("<U64"),
-        trial_source=candidates.source, trial_orientation=candidates.orientation,
+        trial_source=candidates.source,
+        trial_orientation=candidates.orientation,
     )
     write_npz_atomic(shard_path(Path(unit.out_dir), unit.shard_name), arrays)
     return dict(summary, wall_time=time.perf_counter() - start, trial_time=trial_time)

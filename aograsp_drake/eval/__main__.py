@@ -27,30 +27,58 @@ QUICK_REALWORLD_SCENES_PER_CELL = 1
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m aograsp_drake.eval", description=__doc__.splitlines()[0])
-    parser.add_argument("protocol", choices=["sim", "realworld", "points", "heatmaps"],
-                        help="sim: floating-gripper top-1 trials on held-out clouds; realworld: the 120-scene suite "
-                             "with the arm; points: point-score F-score/accuracy of checkpoints (Table V); heatmaps: a "
-                             "PNG of a checkpoint's scores on suite scenes and held-out clouds (--out is the PNG)")
-    parser.add_argument("--policies", default=None,
-                        help="comma-separated from aograsp, rigid, random, and for sim oracle (the dataset's "
-                             "pseudo-ground-truth heatmap as scores: the pipeline's ceiling); default: sim "
-                             "aograsp,rigid,random, realworld aograsp,rigid")
-    parser.add_argument("--checkpoint", action="append", default=[],
-                        help="an AO-Grasp checkpoint or training run directory (repeatable; default: the shipped weights)")
+    parser.add_argument(
+        "protocol",
+        choices=["sim", "realworld", "points", "heatmaps"],
+        help="sim: floating-gripper top-1 trials on held-out clouds; realworld: the 120-scene suite "
+        "with the arm; points: point-score F-score/accuracy of checkpoints (Table V); heatmaps: a "
+        "PNG of a checkpoint's scores on suite scenes and held-out clouds (--out is the PNG)",
+    )
+    parser.add_argument(
+        "--policies",
+        default=None,
+        help="comma-separated from aograsp, rigid, random, and for sim oracle (the dataset's "
+        "pseudo-ground-truth heatmap as scores: the pipeline's ceiling); default: sim "
+        "aograsp,rigid,random, realworld aograsp,rigid",
+    )
+    parser.add_argument(
+        "--checkpoint",
+        action="append",
+        default=[],
+        help="an AO-Grasp checkpoint or training run directory (repeatable; default: the shipped weights)",
+    )
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--data", type=Path, help="sim, points: a generated dataset with val/test splits")
     parser.add_argument("--max-clouds", type=int, default=256, help="points: clouds per split")
-    parser.add_argument("--quick", action="store_true", help="a few minutes: 1 state per category and state kind, "
-                        "2 clouds each (sim); 1 scene per cell (realworld)")
-    parser.add_argument("--clouds-per-state", type=int, help="sim: evenly spaced clouds per object state (default: all)")
-    parser.add_argument("--states-per-category", type=int, help="sim: states per split, category and closed/open")
-    parser.add_argument("--scenes-per-cell", type=int, help="realworld: first scenes of each cell (default: all)")
-    parser.add_argument("--suite", type=Path, default=SUITE_DIR,
-                        help="realworld: a directory of scene YAMLs with its suite.csv (default: the real-world-style "
-                             "suite; scenarios/procedural_val is the development suite)")
+    parser.add_argument(
+        "--quick",
+        action="store_true",
+        help="a few minutes: 1 state per category and state kind, "
+        "2 clouds each (sim); 1 scene per cell (realworld)",
+    )
+    parser.add_argument(
+        "--clouds-per-state", type=int, help="sim: evenly spaced clouds per object state (default: all)"
+    )
+    parser.add_argument(
+        "--states-per-category", type=int, help="sim: states per split, category and closed/open"
+    )
+    parser.add_argument(
+        "--scenes-per-cell", type=int, help="realworld: first scenes of each cell (default: all)"
+    )
+    parser.add_argument(
+        "--suite",
+        type=Path,
+        default=SUITE_DIR,
+        help="realworld: a directory of scene YAMLs with its suite.csv (default: the real-world-style "
+        "suite; scenarios/procedural_val is the development suite)",
+    )
     parser.add_argument("--max-jobs", type=int, help="run only the first N planned jobs (smoke tests)")
-    parser.add_argument("--replays", type=int, default=2,
-                        help="realworld: HTML replays of this many successes and failures per policy")
+    parser.add_argument(
+        "--replays",
+        type=int,
+        default=2,
+        help="realworld: HTML replays of this many successes and failures per policy",
+    )
     parser.add_argument("--workers", type=int, default=2, help="worker processes (0: in this process)")
     parser.add_argument("--backend", choices=BACKENDS, default="local")
     parser.add_argument("--ray-address", help="a Ray cluster's address (default: a local Ray)")
@@ -68,7 +96,12 @@ def main(argv=None) -> int:
     args = _parser().parse_args(argv)
     from aograsp_drake.eval.jobs import run_jobs
     from aograsp_drake.eval.policies import PolicyError, check_checkpoints_load, parse_policies
-    from aograsp_drake.eval.realworld import RealWorldEvalError, plan_realworld_jobs, run_realworld_job, write_replay
+    from aograsp_drake.eval.realworld import (
+        RealWorldEvalError,
+        plan_realworld_jobs,
+        run_realworld_job,
+        write_replay,
+    )
     from aograsp_drake.eval.report import build_report, plot_success
     from aograsp_drake.eval.sim import SimEvalError, plan_sim_jobs, run_sim_job
 
@@ -82,9 +115,13 @@ def main(argv=None) -> int:
             return 2
         print(f"wrote {path}")
         return 0
-    default_policies = {"sim": "aograsp,rigid,random", "realworld": "aograsp,rigid", "points": "aograsp"}[args.protocol]
+    default_policies = {"sim": "aograsp,rigid,random", "realworld": "aograsp,rigid", "points": "aograsp"}[
+        args.protocol
+    ]
     try:
-        specs = parse_policies(args.policies or default_policies, args.checkpoint, allow_oracle=args.protocol == "sim")
+        specs = parse_policies(
+            args.policies or default_policies, args.checkpoint, allow_oracle=args.protocol == "sim"
+        )
         check_checkpoints_load(specs)
         if args.protocol == "points":
             return _points(args, specs, argv)
@@ -92,8 +129,16 @@ def main(argv=None) -> int:
             if args.data is None:
                 raise SimEvalError("sim needs --data: a generated dataset with val/test splits")
             sizes = dict(QUICK_SIM) if args.quick else {}
-            sizes.update({k: v for k, v in (("clouds_per_state", args.clouds_per_state),
-                                             ("states_per_category", args.states_per_category)) if v is not None})
+            sizes.update(
+                {
+                    k: v
+                    for k, v in (
+                        ("clouds_per_state", args.clouds_per_state),
+                        ("states_per_category", args.states_per_category),
+                    )
+                    if v is not None
+                }
+            )
             jobs = plan_sim_jobs(args.data, specs, seed=args.seed, **sizes)
             function = run_sim_job
         else:
@@ -107,8 +152,16 @@ def main(argv=None) -> int:
         jobs = jobs[: args.max_jobs]
     out = args.out
     out.mkdir(parents=True, exist_ok=True)
-    records = run_jobs(function, jobs, out, args.workers, args.backend, args.ray_address,
-                       show_progress=not args.no_progress, description=args.protocol)
+    records = run_jobs(
+        function,
+        jobs,
+        out,
+        args.workers,
+        args.backend,
+        args.ray_address,
+        show_progress=not args.no_progress,
+        description=args.protocol,
+    )
 
     replays = {}
     if args.protocol == "realworld" and args.replays > 0:
@@ -118,11 +171,19 @@ def main(argv=None) -> int:
         title = "Simulation protocol"
     else:
         title = "Real-world-style suite" if paper_suite else f"Arm suite {args.suite.name}"
-    markdown, table_csv = build_report(args.protocol, records, f"{title}: {', '.join(s.label for s in specs)}",
-                                       _command_line(argv), replays, paper_suite=paper_suite)
+    markdown, table_csv = build_report(
+        args.protocol,
+        records,
+        f"{title}: {', '.join(s.label for s in specs)}",
+        _command_line(argv),
+        replays,
+        paper_suite=paper_suite,
+    )
     atomic_write_bytes(out / "report.md", markdown.encode())
     atomic_write_bytes(out / "tables.csv", table_csv.encode())
-    atomic_write_bytes(out / "episodes.jsonl", "".join(json.dumps(r, sort_keys=True) + "\n" for r in records).encode())
+    atomic_write_bytes(
+        out / "episodes.jsonl", "".join(json.dumps(r, sort_keys=True) + "\n" for r in records).encode()
+    )
     plot_success(args.protocol, records, out / "success.png")
     print(markdown.split("## Per")[0])
     print(f"report: {out / 'report.md'}")
@@ -136,8 +197,9 @@ def _points(args, specs, argv) -> int:
     if args.data is None:
         raise SimEvalError("points needs --data: a generated dataset with val/test splits")
     records = point_metrics(specs, args.data, args.max_clouds)
-    markdown, table_csv = build_points_report(records, "Point-score quality: " + ", ".join(s.label for s in specs),
-                                              _command_line(argv))
+    markdown, table_csv = build_points_report(
+        records, "Point-score quality: " + ", ".join(s.label for s in specs), _command_line(argv)
+    )
     args.out.mkdir(parents=True, exist_ok=True)
     atomic_write_bytes(args.out / "report.md", markdown.encode())
     atomic_write_bytes(args.out / "tables.csv", table_csv.encode())

@@ -28,15 +28,28 @@ def scene_cloud(scene: str, suite_dir: Path = SUITE_DIR, seed: int = 0) -> np.nd
     X_WO = RigidTransform(scenario.object.pose.GetDeterministicValue())
     # The depth sensor's pose: the camera body in world (X_PB, parent = world) then X_BD.
     X_WC = RigidTransform(camera_config.X_PB.GetDeterministicValue()) @ RigidTransform(
-        camera_config.X_BD.GetDeterministicValue())
+        camera_config.X_BD.GetDeterministicValue()
+    )
     X_OC = (X_WO.inverse() @ X_WC).GetAsMatrix4()
     fov_y = 2.0 * np.arctan(camera_config.height / (2.0 * camera_config.focal_y()))
-    camera = StateCamera(resolve_scenario_object(scenario), scenario.object.joint_positions, camera_config.width,
-                         camera_config.height, fov_y)
+    camera = StateCamera(
+        resolve_scenario_object(scenario),
+        scenario.object.joint_positions,
+        camera_config.width,
+        camera_config.height,
+        fov_y,
+    )
     depth, label = camera.render(X_OC)
     noise = scenario.perception.depth_noise
-    cloud = extract_segmented_cloud(depth, label, camera.intrinsics, camera.object_labels, X_OC,
-                                    noise=noise if noise.enabled else None, rng=np.random.default_rng(seed))
+    cloud = extract_segmented_cloud(
+        depth,
+        label,
+        camera.intrinsics,
+        camera.object_labels,
+        X_OC,
+        noise=noise if noise.enabled else None,
+        rng=np.random.default_rng(seed),
+    )
     return cloud.points_C
 
 
@@ -45,21 +58,31 @@ def dataset_clouds(data_dir: Path) -> list[tuple[str, np.ndarray, np.ndarray]]:
     from aograsp_drake.datagen.figure import pick_clouds
     from aograsp_drake.datagen.splits import HELD_OUT_SPLITS
 
-    return pick_clouds(Path(data_dir), group=lambda entry: (entry["split"], entry["state"]), splits=HELD_OUT_SPLITS)
+    return pick_clouds(
+        Path(data_dir), group=lambda entry: (entry["split"], entry["state"]), splits=HELD_OUT_SPLITS
+    )
 
 
 def _draw(axes, points_C, values, title, vmin=0.0, vmax=1.0):
     order = np.argsort(values)  # hot points drawn last, on top
-    axes.scatter(points_C[order, 0] / points_C[order, 2], points_C[order, 1] / points_C[order, 2], c=values[order],
-                 cmap="jet", vmin=vmin, vmax=max(vmax, vmin + 1e-9), s=1.2)
+    axes.scatter(
+        points_C[order, 0] / points_C[order, 2],
+        points_C[order, 1] / points_C[order, 2],
+        c=values[order],
+        cmap="jet",
+        vmin=vmin,
+        vmax=max(vmax, vmin + 1e-9),
+        s=1.2,
+    )
     axes.invert_yaxis()
     axes.set_aspect("equal")
     axes.set_title(title, fontsize=8)
     axes.axis("off")
 
 
-def write_heatmap_figure(checkpoint: str | None, out: Path, data_dir: Path | None = None,
-                         scenes: tuple[str, ...] = SCENES) -> Path:
+def write_heatmap_figure(
+    checkpoint: str | None, out: Path, data_dir: Path | None = None, scenes: tuple[str, ...] = SCENES
+) -> Path:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -84,11 +107,21 @@ def write_heatmap_figure(checkpoint: str | None, out: Path, data_dir: Path | Non
         # Predicted scores in the cloud's own range: the ranking (which point a grasp is
         # planned at) shows even when every score is small.
         scores = scorer.score_points(points_C, None)
-        _draw(ax, points_C, scores, f"{title} ({scores.min():.2f}–{scores.max():.2f})", scores.min(), scores.max())
-    for ax in axes.ravel()[len(panels):]:
+        _draw(
+            ax,
+            points_C,
+            scores,
+            f"{title} ({scores.min():.2f}–{scores.max():.2f})",
+            scores.min(),
+            scores.max(),
+        )
+    for ax in axes.ravel()[len(panels) :]:
         ax.axis("off")
-    figure.suptitle(f"AO-Grasp scores of {Path(scorer_path(checkpoint)).name}, blue → red over each cloud's own score "
-                    "range (pseudo-GT: 0 → 1); camera view", fontsize=10)
+    figure.suptitle(
+        f"AO-Grasp scores of {Path(scorer_path(checkpoint)).name}, blue → red over each cloud's own score "
+        "range (pseudo-GT: 0 → 1); camera view",
+        fontsize=10,
+    )
     figure.tight_layout()
     with atomic_output(Path(out)) as tmp:
         figure.savefig(tmp, dpi=100, format="png")

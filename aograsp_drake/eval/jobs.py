@@ -50,30 +50,56 @@ class ResultStore:
         return out
 
 
-def run_jobs(function: Callable[[dict], list[dict]], jobs: list[dict], out_dir: Path, workers: int = 2,
-             backend: str = "local", ray_address: str | None = None, show_progress: bool = True,
-             console=None, description: str = "episodes") -> list[dict]:
+def run_jobs(
+    function: Callable[[dict], list[dict]],
+    jobs: list[dict],
+    out_dir: Path,
+    workers: int = 2,
+    backend: str = "local",
+    ray_address: str | None = None,
+    show_progress: bool = True,
+    console=None,
+    description: str = "episodes",
+) -> list[dict]:
     """Runs the jobs not yet in the store; returns every job's records in planned order.
 
     `function(job) -> list of record dicts`, each with at least "policy" and "success".
     """
     from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
 
     console = console or Console(width=None if os.isatty(1) else 120)
     store = ResultStore(out_dir)
     keys = [job_key(job) for job in jobs]
     todo = [dict(job, key=key) for job, key in zip(jobs, keys) if not store.done(key)]
-    console.print(f"{len(jobs)} {description} jobs, {len(jobs) - len(todo)} already done, {len(todo)} to run "
-                  f"({backend}, {workers} workers) -> {out_dir}")
+    console.print(
+        f"{len(jobs)} {description} jobs, {len(jobs) - len(todo)} already done, {len(todo)} to run "
+        f"({backend}, {workers} workers) -> {out_dir}"
+    )
     single_threaded_numerics()
     successes, counts = collections.Counter(), collections.Counter()
     start = time.perf_counter()
-    columns = (TextColumn(f"[bold]{description}"), BarColumn(), MofNCompleteColumn(),
-               TextColumn("{task.fields[rates]}"), TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn())
+    columns = (
+        TextColumn(f"[bold]{description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[rates]}"),
+        TimeElapsedColumn(),
+        TextColumn("ETA"),
+        TimeRemainingColumn(),
+    )
     with Progress(*columns, console=console, disable=not show_progress) as progress:
         task = progress.add_task(description, total=len(todo), rates="")
-        for result in map_unordered(_run_keyed, [(function, job) for job in todo], workers, backend, ray_address):
+        for result in map_unordered(
+            _run_keyed, [(function, job) for job in todo], workers, backend, ray_address
+        ):
             key, job, records = result
             store.save(key, job, records)
             for record in records:
@@ -82,8 +108,10 @@ def run_jobs(function: Callable[[dict], list[dict]], jobs: list[dict], out_dir: 
             rates = ", ".join(f"{p} {successes[p]}/{counts[p]}" for p in counts)
             progress.update(task, advance=1, rates=rates)
             if show_progress and not console.is_terminal:
-                console.print(f"[{progress.tasks[0].completed}/{len(todo)}] {rates} | "
-                              f"{(time.perf_counter() - start) / 60:.1f} min")
+                console.print(
+                    f"[{progress.tasks[0].completed}/{len(todo)}] {rates} | "
+                    f"{(time.perf_counter() - start) / 60:.1f} min"
+                )
     return store.records(keys)
 
 

@@ -15,7 +15,6 @@ from pathlib import Path
 
 from aograsp_drake.grasping.baselines import POLICIES
 
-
 # Sim protocol only: the dataset's own pseudo-ground-truth heatmap as the point scores, i.e.
 # a perfect point predictor with our orientations -- the ceiling of the pipeline.
 ORACLE = "oracle"
@@ -63,8 +62,9 @@ def _checkpoint_label(path: Path) -> str:
     return "aograsp:" + (path.parent.name if path.stem in ("best", "last") else path.stem)
 
 
-def parse_policies(policies: str | list[str], checkpoints: list[str] | None = None,
-                   allow_oracle: bool = False) -> list[PolicySpec]:
+def parse_policies(
+    policies: str | list[str], checkpoints: list[str] | None = None, allow_oracle: bool = False
+) -> list[PolicySpec]:
     """Specs for a comma-separated policy list and any number of checkpoints (each one an
     `aograsp` entry; `aograsp` without checkpoints means the shipped weights). `oracle` only
     where `allow_oracle` (the sim protocol)."""

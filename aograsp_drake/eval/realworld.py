@@ -23,14 +23,16 @@ def load_suite(suite_dir: Path = SUITE_DIR) -> list[dict]:
     """The suite's rows: name, state (closed/open), cell (e.g. handle=cylindrical), object."""
     path = Path(suite_dir) / SUITE_CSV
     if not path.is_file():
-        raise RealWorldEvalError(f"{path} not found; write the suite with "
-                                 "`python -m aograsp_drake.scenes make-suite realworld`")
+        raise RealWorldEvalError(
+            f"{path} not found; write the suite with `python -m aograsp_drake.scenes make-suite realworld`"
+        )
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
 
 
-def plan_realworld_jobs(specs: list[PolicySpec], suite_dir: Path = SUITE_DIR, scenes_per_cell: int | None = None,
-                        seed: int = 0) -> list[dict]:
+def plan_realworld_jobs(
+    specs: list[PolicySpec], suite_dir: Path = SUITE_DIR, scenes_per_cell: int | None = None, seed: int = 0
+) -> list[dict]:
     """One job per scene and policy; `scenes_per_cell` keeps the first scenes of each cell
     (`--quick`)."""
     rows, taken = [], {}
@@ -39,10 +41,21 @@ def plan_realworld_jobs(specs: list[PolicySpec], suite_dir: Path = SUITE_DIR, sc
         taken[cell] = taken.get(cell, 0) + 1
         if scenes_per_cell is None or taken[cell] <= scenes_per_cell:
             rows.append(row)
-    return [dict(protocol="realworld", scene=str(Path(suite_dir) / f"{row['name']}.yaml"), name=row["name"],
-                 state=row["state"], cell=row["cell"], object=row["object"], policy=spec.to_dict(), seed=seed,
-                 proposal_ranking=RANKING)  # the runner's ranking: a change re-runs the episodes
-            for row in rows for spec in specs]
+    return [
+        dict(
+            protocol="realworld",
+            scene=str(Path(suite_dir) / f"{row['name']}.yaml"),
+            name=row["name"],
+            state=row["state"],
+            cell=row["cell"],
+            object=row["object"],
+            policy=spec.to_dict(),
+            seed=seed,
+            proposal_ranking=RANKING,
+        )  # the runner's ranking: a change re-runs the episodes
+        for row in rows
+        for spec in specs
+    ]
 
 
 def episode_scenario(job: dict):
@@ -62,16 +75,38 @@ def run_realworld_job(job: dict, meshcat=None) -> list[dict]:
     from aograsp_drake.episode import run_episode
     from aograsp_drake.scenario import ScenarioError
 
-    record = dict(protocol="realworld", scene=job["name"], state=job["state"], cell=job["cell"], object=job["object"],
-                  policy=job["policy"]["label"])
+    record = dict(
+        protocol="realworld",
+        scene=job["name"],
+        state=job["state"],
+        cell=job["cell"],
+        object=job["object"],
+        policy=job["policy"]["label"],
+    )
     try:
         summary = run_episode(episode_scenario(job), meshcat=meshcat, record=meshcat is not None)
     except ScenarioError as e:
         return [dict(record, success=False, outcome="error", message=str(e))]
     except RuntimeError as e:  # a Drake failure inside one episode is that episode's outcome
-        return [dict(record, success=False, outcome="error", message=f"{type(e).__name__}: {' '.join(str(e).split())[:300]}")]
-    keep = ("outcome", "success", "target_part", "joint_displacement", "contact_kept", "sim_time", "wall_time",
-            "realtime_factor", "proposals_skipped")
+        return [
+            dict(
+                record,
+                success=False,
+                outcome="error",
+                message=f"{type(e).__name__}: {' '.join(str(e).split())[:300]}",
+            )
+        ]
+    keep = (
+        "outcome",
+        "success",
+        "target_part",
+        "joint_displacement",
+        "contact_kept",
+        "sim_time",
+        "wall_time",
+        "realtime_factor",
+        "proposals_skipped",
+    )
     return [dict(record, **{k: summary[k] for k in keep if k in summary})]
 
 

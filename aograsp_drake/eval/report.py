@@ -18,22 +18,62 @@ from aograsp_drake.eval.stats import rate_cell, wilson_interval
 # The paper's top-1 success rates (%), `../shared/aograsp_paper.md`. CGN is the rigid-object
 # grasp planner our `rigid` policy stands in for.
 PAPER_SIM = {
-    "AO-Grasp": {"all": 45.0, "train cat. closed": 40.0, "train cat. open": 56.1, "test cat. closed": 37.4,
-                 "test cat. open": 48.0},
-    "CGN": {"all": 35.0, "train cat. closed": 29.0, "train cat. open": 46.8, "test cat. closed": 21.7,
-            "test cat. open": 43.7},
-    "no pre-training": {"all": 41.7, "train cat. closed": 34.5, "train cat. open": 59.3, "test cat. closed": 28.3,
-                        "test cat. open": 47.4},
-    "no pre-training, binary labels": {"all": 42.2, "train cat. closed": 41.5, "train cat. open": 60.4,
-                                       "test cat. closed": 33.9, "test cat. open": 39.8},
+    "AO-Grasp": {
+        "all": 45.0,
+        "train cat. closed": 40.0,
+        "train cat. open": 56.1,
+        "test cat. closed": 37.4,
+        "test cat. open": 48.0,
+    },
+    "CGN": {
+        "all": 35.0,
+        "train cat. closed": 29.0,
+        "train cat. open": 46.8,
+        "test cat. closed": 21.7,
+        "test cat. open": 43.7,
+    },
+    "no pre-training": {
+        "all": 41.7,
+        "train cat. closed": 34.5,
+        "train cat. open": 59.3,
+        "test cat. closed": 28.3,
+        "test cat. open": 47.4,
+    },
+    "no pre-training, binary labels": {
+        "all": 42.2,
+        "train cat. closed": 41.5,
+        "train cat. open": 60.4,
+        "test cat. closed": 33.9,
+        "test cat. open": 39.8,
+    },
 }
 PAPER_REALWORLD = {
-    "AO-Grasp": {"all": 67.5, "closed": 57.1, "open": 76.6, "handle=cylindrical": 87.5, "handle=lshaped": 62.5,
-                 "handle=smooth_hold": 75.0, "handle=textured_hold": 37.5, "hinge=right": 100.0, "hinge=left": 100.0,
-                 "hinge=up": 37.5, "hinge=down": 87.5},
-    "CGN": {"all": 33.3, "closed": 10.7, "open": 53.1, "handle=cylindrical": 0.0, "handle=lshaped": 12.5,
-            "handle=smooth_hold": 0.0, "handle=textured_hold": 0.0, "hinge=right": 62.5, "hinge=left": 50.0,
-            "hinge=up": 37.5, "hinge=down": 87.5},
+    "AO-Grasp": {
+        "all": 67.5,
+        "closed": 57.1,
+        "open": 76.6,
+        "handle=cylindrical": 87.5,
+        "handle=lshaped": 62.5,
+        "handle=smooth_hold": 75.0,
+        "handle=textured_hold": 37.5,
+        "hinge=right": 100.0,
+        "hinge=left": 100.0,
+        "hinge=up": 37.5,
+        "hinge=down": 87.5,
+    },
+    "CGN": {
+        "all": 33.3,
+        "closed": 10.7,
+        "open": 53.1,
+        "handle=cylindrical": 0.0,
+        "handle=lshaped": 12.5,
+        "handle=smooth_hold": 0.0,
+        "handle=textured_hold": 0.0,
+        "hinge=right": 62.5,
+        "hinge=left": 50.0,
+        "hinge=up": 37.5,
+        "hinge=down": 87.5,
+    },
 }
 SIM_COLUMNS = ("all", "train cat. closed", "train cat. open", "test cat. closed", "test cat. open")
 REALWORLD_COLUMNS = ("all", "closed", "open")
@@ -96,13 +136,23 @@ def _failure_table(records: list[dict], policies: list[str]) -> str:
     outcomes = sorted({r["outcome"] for r in records}, key=lambda o: (o != "success", o))
     counts = collections.Counter((r["policy"], r["outcome"]) for r in records)
     totals = collections.Counter(r["policy"] for r in records)
-    rows = [[p] + [f"{counts[(p, o)]} ({100 * counts[(p, o)] / totals[p]:.0f} %)" if counts[(p, o)] else "0"
-                   for o in outcomes] + [str(totals[p])] for p in policies]
+    rows = [
+        [p]
+        + [
+            f"{counts[(p, o)]} ({100 * counts[(p, o)] / totals[p]:.0f} %)" if counts[(p, o)] else "0"
+            for o in outcomes
+        ]
+        + [str(totals[p])]
+        for p in policies
+    ]
     return markdown_table(["policy"] + outcomes + ["n"], rows)
 
 
 def _paper_table(paper: dict, columns) -> str:
-    rows = [[name] + [f"{values[c]:.1f}" if c in values else "–" for c in columns] for name, values in paper.items()]
+    rows = [
+        [name] + [f"{values[c]:.1f}" if c in values else "–" for c in columns]
+        for name, values in paper.items()
+    ]
     return markdown_table(["paper (different benchmark)"] + list(columns), rows)
 
 
@@ -114,8 +164,14 @@ def _csv_rows(counts: dict, table: str) -> list[list]:
     return rows
 
 
-def build_report(protocol: str, records: list[dict], title: str, command: str = "",
-                 replays: dict[str, str] | None = None, paper_suite: bool = True) -> tuple[str, str]:
+def build_report(
+    protocol: str,
+    records: list[dict],
+    title: str,
+    command: str = "",
+    replays: dict[str, str] | None = None,
+    paper_suite: bool = True,
+) -> tuple[str, str]:
     """(markdown, csv) of a protocol's records. `paper_suite`: realworld records come from the
     paper-shaped suite, so the paper's Table III goes beside them (not for another suite)."""
     policies = _policies(records)
@@ -125,38 +181,71 @@ def build_report(protocol: str, records: list[dict], title: str, command: str = 
     out += [f"{len(records)} episodes; every cell: success % [95 % Wilson interval] (successes/n).", ""]
     if protocol == "sim":
         counts = tally(records, _sim_groups)
-        out += ["## Top-1 success, simulation protocol (cf. the paper's Table II)", "",
-                markdown_table(["policy", *SIM_COLUMNS], _rate_rows(counts, policies, SIM_COLUMNS)), ""]
+        out += [
+            "## Top-1 success, simulation protocol (cf. the paper's Table II)",
+            "",
+            markdown_table(["policy", *SIM_COLUMNS], _rate_rows(counts, policies, SIM_COLUMNS)),
+            "",
+        ]
         out += _ratio_lines(counts, policies, ("all", "train cat. closed", "test cat. closed")) + [""]
-        per_category = tally(records, lambda r: [f"{'train' if r['split'] == 'val' else 'test'} {r['state']} {r['category']}"])
+        per_category = tally(
+            records, lambda r: [f"{'train' if r['split'] == 'val' else 'test'} {r['state']} {r['category']}"]
+        )
         groups = sorted({g for _, g in per_category})
-        out += ["## Per category", "",
-                markdown_table(["state / category", *policies],
-                                [[g] + [rate_cell(*per_category.get((p, g), (0, 0))) for p in policies] for g in groups]),
-                ""]
-        out += ["## The paper's numbers (PartNet-Mobility in PyBullet, n = 1400: not this benchmark)", "",
-                _paper_table(PAPER_SIM, SIM_COLUMNS), ""]
+        out += [
+            "## Per category",
+            "",
+            markdown_table(
+                ["state / category", *policies],
+                [[g] + [rate_cell(*per_category.get((p, g), (0, 0))) for p in policies] for g in groups],
+            ),
+            "",
+        ]
+        out += [
+            "## The paper's numbers (PartNet-Mobility in PyBullet, n = 1400: not this benchmark)",
+            "",
+            _paper_table(PAPER_SIM, SIM_COLUMNS),
+            "",
+        ]
         csv_rows = _csv_rows(counts, "table_ii") + _csv_rows(per_category, "per_category")
     elif protocol == "realworld":
         counts = tally(records, _realworld_groups)
-        out += ["## Success, real-world-style suite (cf. the paper's Table III)" if paper_suite else "## Success", "",
-                markdown_table(["policy", *REALWORLD_COLUMNS], _rate_rows(counts, policies, REALWORLD_COLUMNS)), ""]
+        out += [
+            "## Success, real-world-style suite (cf. the paper's Table III)" if paper_suite else "## Success",
+            "",
+            markdown_table(["policy", *REALWORLD_COLUMNS], _rate_rows(counts, policies, REALWORLD_COLUMNS)),
+            "",
+        ]
         out += _ratio_lines(counts, policies, REALWORLD_COLUMNS) + [""]
         cells = sorted({g for _, g in counts if ": " in g})
-        out += ["## Per cell (closed: by handle or object; open: by hinge axis or object)" if paper_suite
-                else "## Per cell", "",
-                markdown_table(["cell", *policies],
-                                [[g] + [rate_cell(*counts.get((p, g), (0, 0))) for p in policies] for g in cells]), ""]
+        out += [
+            "## Per cell (closed: by handle or object; open: by hinge axis or object)"
+            if paper_suite
+            else "## Per cell",
+            "",
+            markdown_table(
+                ["cell", *policies],
+                [[g] + [rate_cell(*counts.get((p, g), (0, 0))) for p in policies] for g in cells],
+            ),
+            "",
+        ]
         if paper_suite:
             paper_columns = list(REALWORLD_COLUMNS) + [c for c in PAPER_REALWORLD["AO-Grasp"] if "=" in c]
-            out += ["## The paper's numbers (a real Franka, ZED2 depth, SAM masks, 120 scenes: not this benchmark)", "",
-                    _paper_table(PAPER_REALWORLD, paper_columns), ""]
+            out += [
+                "## The paper's numbers (a real Franka, ZED2 depth, SAM masks, 120 scenes: not this benchmark)",
+                "",
+                _paper_table(PAPER_REALWORLD, paper_columns),
+                "",
+            ]
         csv_rows = _csv_rows(counts, "table_iii")
     else:
         raise ValueError(f"unknown protocol {protocol!r}")
     out += ["## Outcomes per policy (failure reasons)", "", _failure_table(records, policies), ""]
     if replays:
-        out += ["## Replays (self-contained Meshcat HTML; regenerated by the same command, not committed)", ""]
+        out += [
+            "## Replays (self-contained Meshcat HTML; regenerated by the same command, not committed)",
+            "",
+        ]
         out += [f"- [{name}]({path})" for name, path in replays.items()] + [""]
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
@@ -188,7 +277,9 @@ def plot_success(protocol: str, records: list[dict], path: Path) -> None:
             rates.append(100 * rate)
             errors[0].append(max(0.0, 100 * (rate - lo)))  # (clamped: rounding at 0/n and n/n)
             errors[1].append(max(0.0, 100 * (hi - rate)))
-        axes.bar(x + (i - (len(policies) - 1) / 2) * width, rates, width, yerr=errors, capsize=2, label=policy)
+        axes.bar(
+            x + (i - (len(policies) - 1) / 2) * width, rates, width, yerr=errors, capsize=2, label=policy
+        )
     axes.set_xticks(x, columns)
     axes.set_ylabel("success (%)")
     axes.set_ylim(0, 100)

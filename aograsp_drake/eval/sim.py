@@ -29,8 +29,13 @@ class SimEvalError(ValueError):
     pass
 
 
-def plan_sim_jobs(data_dir, specs: list[PolicySpec], clouds_per_state: int | None = None,
-                  states_per_category: int | None = None, seed: int = 0) -> list[dict]:
+def plan_sim_jobs(
+    data_dir,
+    specs: list[PolicySpec],
+    clouds_per_state: int | None = None,
+    states_per_category: int | None = None,
+    seed: int = 0,
+) -> list[dict]:
     """One job per stored object state of the held-out splits and policy (state-major).
 
     clouds_per_state: evenly spaced clouds of each state (None: all). states_per_category:
@@ -38,28 +43,52 @@ def plan_sim_jobs(data_dir, specs: list[PolicySpec], clouds_per_state: int | Non
     """
     manifest = load_manifest(data_dir)
     if manifest is None:
-        raise SimEvalError(f"--data {data_dir}: no manifest.json; generate the held-out splits with "
-                           "`python -m aograsp_drake.datagen --split val ...` and `--split test ...`")
+        raise SimEvalError(
+            f"--data {data_dir}: no manifest.json; generate the held-out splits with "
+            "`python -m aograsp_drake.datagen --split val ...` and `--split test ...`"
+        )
     shards = [s for s in manifest["shards"] if s["split"] in HELD_OUT_SPLITS and s["clouds"] > 0]
     if not shards:
-        raise SimEvalError(f"--data {data_dir}: no val/test shards; generate them with "
-                           "`python -m aograsp_drake.datagen --split val|test ...`")
+        raise SimEvalError(
+            f"--data {data_dir}: no val/test shards; generate them with "
+            "`python -m aograsp_drake.datagen --split val|test ...`"
+        )
     labels = dict(manifest.get("heatmap", {}), datagen_version=manifest.get("datagen_version"))
     jobs, taken = [], {}
-    for s in sorted(shards, key=lambda s: (HELD_OUT_SPLITS.index(s["split"]), s["category"], s["instance_seed"], s["state_index"])):
+    for s in sorted(
+        shards,
+        key=lambda s: (
+            HELD_OUT_SPLITS.index(s["split"]),
+            s["category"],
+            s["instance_seed"],
+            s["state_index"],
+        ),
+    ):
         cell = (s["split"], s["category"], s["state"])
         taken[cell] = taken.get(cell, 0) + 1
         if states_per_category is not None and taken[cell] > states_per_category:
             continue
         count = s["clouds"] if clouds_per_state is None else min(clouds_per_state, s["clouds"])
         clouds = np.unique(np.linspace(0, s["clouds"] - 1, count).round().astype(int)).tolist()
-        jobs += [dict(protocol="sim", data=str(data_dir), shard=s["file"], unit_key=s.get("unit_key", ""),
-                      split=s["split"], category=s["category"], instance=s["instance"], state=s["state"],
-                      clouds=clouds, policy=spec.to_dict(), seed=seed,
-                      proposals=dict(ranking=RANKING, candidate_pool=TOP1_CANDIDATE_POOL),
-                      # The oracle ranks by the stored heatmaps: relabelled data is a new result.
-                      **({"heatmap": labels} if spec.name == ORACLE else {}))
-                 for spec in specs]
+        jobs += [
+            dict(
+                protocol="sim",
+                data=str(data_dir),
+                shard=s["file"],
+                unit_key=s.get("unit_key", ""),
+                split=s["split"],
+                category=s["category"],
+                instance=s["instance"],
+                state=s["state"],
+                clouds=clouds,
+                policy=spec.to_dict(),
+                seed=seed,
+                proposals=dict(ranking=RANKING, candidate_pool=TOP1_CANDIDATE_POOL),
+                # The oracle ranks by the stored heatmaps: relabelled data is a new result.
+                **({"heatmap": labels} if spec.name == ORACLE else {}),
+            )
+            for spec in specs
+        ]
     return jobs
 
 
@@ -108,19 +137,43 @@ def run_sim_job(job: dict) -> list[dict]:
             scores = heatmaps[cloud].astype(np.float64) + 1e-6 * rng.random(len(points_C))
         else:
             scores = cached_policy_scorer(spec).score_points(points_C, normals_C, rng)
-        proposals = propose_grasps(points_C, normals_C, scores, top_k=1, candidate_pool=job["proposals"]["candidate_pool"],
-                                   ranking=job["proposals"]["ranking"])
+        proposals = propose_grasps(
+            points_C,
+            normals_C,
+            scores,
+            top_k=1,
+            candidate_pool=job["proposals"]["candidate_pool"],
+            ranking=job["proposals"]["ranking"],
+        )
         predict_time = time.perf_counter() - tic
-        record = dict(protocol="sim", split=job["split"], category=job["category"], instance=job["instance"],
-                      state=job["state"], shard=Path(job["shard"]).stem, cloud=int(cloud), policy=spec["label"],
-                      predict_time=round(predict_time, 4))
+        record = dict(
+            protocol="sim",
+            split=job["split"],
+            category=job["category"],
+            instance=job["instance"],
+            state=job["state"],
+            shard=Path(job["shard"]).stem,
+            cloud=int(cloud),
+            policy=spec["label"],
+            predict_time=round(predict_time, 4),
+        )
         if not proposals:
-            records.append(dict(record, success=False, outcome=NO_PROPOSAL, part_link="", joint_displacement=0.0))
+            records.append(
+                dict(record, success=False, outcome=NO_PROPOSAL, part_link="", joint_displacement=0.0)
+            )
             continue
         # The generator's object sits at X_WO = I, so X_OG = X_WC X_CG.
         X_OG = X_WC_all[cloud] @ proposals[0].X_CG
         result = lab.run_trial(X_OG)
-        records.append(dict(record, success=bool(result.success), outcome=result.outcome,
-                            part_link=result.part_link, joint_displacement=round(float(result.joint_displacement), 6),
-                            score=round(float(proposals[0].score), 6), point_index=proposals[0].point_index))
+        records.append(
+            dict(
+                record,
+                success=bool(result.success),
+                outcome=result.outcome,
+                part_link=result.part_link,
+                joint_displacement=round(float(result.joint_displacement), 6),
+                score=round(float(proposals[0].score), 6),
+                point_index=proposals[0].point_index,
+            )
+        )
     return records

@@ -7,11 +7,11 @@
 """
 
 from aograsp_drake.grasping.baselines import (
+    POLICIES,
     PointScorer,
     RandomPointScorer,
     RigidGraspScorer,
     available_point_scorers,
-    POLICIES,
     make_point_scorer,
     make_policy_scorer,
     register_point_scorer,

@@ -14,7 +14,8 @@ The network scorer registers itself as `aograsp`, e.g.
 
 from __future__ import annotations
 
-from typing import Callable, Protocol, runtime_checkable
+from collections.abc import Callable
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -26,8 +27,9 @@ from aograsp_drake.grasping.orientations import OrientationParams, compute_grasp
 class PointScorer(Protocol):
     name: str
 
-    def score_points(self, points_C: np.ndarray, normals_C: np.ndarray,
-                     rng: np.random.Generator) -> np.ndarray:
+    def score_points(
+        self, points_C: np.ndarray, normals_C: np.ndarray, rng: np.random.Generator
+    ) -> np.ndarray:
         """Scores (N,) in [0, 1] for points_C (N, 3) with normals_C (N, 3), camera frame."""
         ...
 
@@ -42,13 +44,15 @@ class RigidGraspScorer:
 
     name = "rigid"
 
-    def __init__(self, orientation_params: OrientationParams | None = None,
-                 max_evaluated_points: int | None = None):
+    def __init__(
+        self, orientation_params: OrientationParams | None = None, max_evaluated_points: int | None = None
+    ):
         self.orientation_params = orientation_params or OrientationParams()
         self.max_evaluated_points = max_evaluated_points
 
-    def score_points(self, points_C: np.ndarray, normals_C: np.ndarray,
-                     rng: np.random.Generator | None = None) -> np.ndarray:
+    def score_points(
+        self, points_C: np.ndarray, normals_C: np.ndarray, rng: np.random.Generator | None = None
+    ) -> np.ndarray:
         points_C = np.asarray(points_C, dtype=np.float64).reshape(-1, 3)
         normals_C = np.asarray(normals_C, dtype=np.float64).reshape(-1, 3)
         n_points = len(points_C)
@@ -59,8 +63,9 @@ class RigidGraspScorer:
         if self.max_evaluated_points is not None and n_points > self.max_evaluated_points:
             rng = rng if rng is not None else np.random.default_rng(0)
             evaluated = np.sort(rng.choice(n_points, self.max_evaluated_points, replace=False))
-        quality = compute_grasp_orientations(points_C, normals_C, evaluated,
-                                             self.orientation_params, kdtree=tree).quality
+        quality = compute_grasp_orientations(
+            points_C, normals_C, evaluated, self.orientation_params, kdtree=tree
+        ).quality
         if len(evaluated) == n_points:
             return quality
         _, nearest = cKDTree(points_C[evaluated]).query(points_C)
@@ -72,8 +77,9 @@ class RandomPointScorer:
 
     name = "random"
 
-    def score_points(self, points_C: np.ndarray, normals_C: np.ndarray,
-                     rng: np.random.Generator | None = None) -> np.ndarray:
+    def score_points(
+        self, points_C: np.ndarray, normals_C: np.ndarray, rng: np.random.Generator | None = None
+    ) -> np.ndarray:
         if rng is None:
             raise ValueError("the random scorer needs an explicit rng for reproducibility")
         return rng.uniform(0.0, 1.0, len(np.asarray(points_C).reshape(-1, 3)))
@@ -85,8 +91,7 @@ _SCORER_FACTORIES: dict[str, Callable[..., PointScorer]] = {
 }
 
 
-def register_point_scorer(name: str, factory: Callable[..., PointScorer],
-                          overwrite: bool = False) -> None:
+def register_point_scorer(name: str, factory: Callable[..., PointScorer], overwrite: bool = False) -> None:
     """Make `make_point_scorer(name, **kwargs)` call factory(**kwargs)."""
     if name in _SCORER_FACTORIES and not overwrite:
         raise ValueError(f"point scorer {name!r} is already registered")
@@ -102,8 +107,9 @@ def make_point_scorer(name: str, **kwargs) -> PointScorer:
     try:
         factory = _SCORER_FACTORIES[name]
     except KeyError:
-        raise ValueError(f"unknown point scorer {name!r}; available: "
-                         f"{', '.join(available_point_scorers())}") from None
+        raise ValueError(
+            f"unknown point scorer {name!r}; available: {', '.join(available_point_scorers())}"
+        ) from None
     return factory(**kwargs)
 
 

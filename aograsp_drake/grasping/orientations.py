@@ -173,7 +173,7 @@ class GraspOrientations:
         return self.R_CG[:, :, 1]
 
     @staticmethod
-    def empty() -> "GraspOrientations":
+    def empty() -> GraspOrientations:
         return GraspOrientations(
             candidate_indices=np.zeros(0, dtype=np.int64),
             R_CG=np.zeros((0, 3, 3)),
@@ -223,8 +223,7 @@ def _approach_option_table(params: OrientationParams):
 
 def _approach_options(normal_C, ray_C, interior_C, params):
     """Unit approach directions (K, A, 3), in the order of `_approach_option_table`."""
-    inward = _normalize((1.0 - params.camera_ray_blend) * -normal_C
-                        + params.camera_ray_blend * ray_C)[0]
+    inward = _normalize((1.0 - params.camera_ray_blend) * -normal_C + params.camera_ray_blend * ray_C)[0]
     options = []
     for tilt_deg in params.approach_tilts_deg:
         tilt = np.deg2rad(tilt_deg)
@@ -276,8 +275,7 @@ def _local_geometry(points_ext, normals_ext, n_points, tree, candidates, params)
     ray_C, ray_length = _normalize(p_C)
     ray_C = np.where((ray_length < 1e-9)[:, None], -normal_C, ray_C)  # a point at the lens
     num_neighbours = min(params.max_neighbours, n_points)
-    dist, neighbours = tree.query(p_C, k=num_neighbours,
-                                  distance_upper_bound=params.collision_radius)
+    dist, neighbours = tree.query(p_C, k=num_neighbours, distance_upper_bound=params.collision_radius)
     dist = dist.reshape(len(candidates), num_neighbours)
     neighbours = neighbours.reshape(len(candidates), num_neighbours)
     offsets_C = points_ext[neighbours] - p_C[:, None, :]  # (K, L, 3)
@@ -297,8 +295,7 @@ def _local_geometry(points_ext, normals_ext, n_points, tree, candidates, params)
     from_normals_C, normal_turn = _normalize(-tangential(mean_normal_C))
     centroid_offset_C = np.einsum("kl,kld->kd", in_pca_ball, offsets_C) / ball_count
     from_centroid_C, centroid_shift = _normalize(tangential(centroid_offset_C))
-    interior_C = np.where((centroid_shift < 1e-3)[:, None], _any_perpendicular(normal_C),
-                          from_centroid_C)
+    interior_C = np.where((centroid_shift < 1e-3)[:, None], _any_perpendicular(normal_C), from_centroid_C)
     interior_C = np.where((normal_turn > 0.05)[:, None], from_normals_C, interior_C)
 
     approach_C = _approach_options(normal_C, ray_C, interior_C, params)
@@ -310,15 +307,19 @@ def _local_geometry(points_ext, normals_ext, n_points, tree, candidates, params)
     v_C = np.cross(approach_C, u_C)
     bases32 = np.concatenate([u_C, v_C, approach_C], axis=1).astype(np.float32)
     num_approaches = approach_C.shape[1]
-    coord_u, coord_v, depth = np.split(
-        bases32 @ offsets_C.astype(np.float32).transpose(0, 2, 1), 3, axis=1)
+    coord_u, coord_v, depth = np.split(bases32 @ offsets_C.astype(np.float32).transpose(0, 2, 1), 3, axis=1)
     normal_u, normal_v = np.split(
-        bases32[:, :2 * num_approaches]
-        @ neighbour_normals_C.astype(np.float32).transpose(0, 2, 1), 2, axis=1)
+        bases32[:, : 2 * num_approaches] @ neighbour_normals_C.astype(np.float32).transpose(0, 2, 1),
+        2,
+        axis=1,
+    )
 
     # Closing-axis anchor from neighbours in the PCA ball and a depth slab along the approach.
-    in_slab = (in_pca_ball[:, None, :] & (depth >= -params.pca_depth_front)
-               & (depth <= FINGERTIP_Z + params.grasp_depth + params.pca_depth_back))
+    in_slab = (
+        in_pca_ball[:, None, :]
+        & (depth >= -params.pca_depth_front)
+        & (depth <= FINGERTIP_Z + params.grasp_depth + params.pca_depth_back)
+    )
     weight = in_slab.astype(np.float32)
     slab_count = np.maximum(weight.sum(axis=-1), 1.0)
     # Spatial second moments in the approach plane, normalised to unit trace.
@@ -359,20 +360,22 @@ def _local_geometry(points_ext, normals_ext, n_points, tree, candidates, params)
     # Only neighbours within the gripper's depth range along the approach can touch it (the
     # door behind a handle cannot): move them to the front of the neighbour axis and drop the
     # rest before the angle search multiplies the work.
-    relevant = ((z_G >= PALM_Z - HOUSING_DEPTH - params.approach_sweep - params.collision_margin)
-                & (z_G <= FINGERTIP_Z + params.collision_margin)
-                & np.isfinite(dist)[:, None, :])
+    relevant = (
+        (z_G >= PALM_Z - HOUSING_DEPTH - params.approach_sweep - params.collision_margin)
+        & (z_G <= FINGERTIP_Z + params.collision_margin)
+        & np.isfinite(dist)[:, None, :]
+    )
     relevant_count = relevant.sum(axis=-1)
     kept = max(int(relevant_count.max()), 1)
     if kept < relevant.shape[-1]:
         order = np.argsort(~relevant, axis=-1, kind="stable")[..., :kept]
         coord_1, coord_2, z_G, normal_1, normal_2 = (
             np.take_along_axis(values, order, axis=-1)
-            for values in (coord_1, coord_2, z_G, normal_1, normal_2))
+            for values in (coord_1, coord_2, z_G, normal_1, normal_2)
+        )
         # Slots past a row's own count hold irrelevant points: push them out of every box.
         z_G[np.arange(kept) >= relevant_count[..., None]] = np.float32(_SENTINEL_DISTANCE)
-    return _LocalGeometry(coord_1, coord_2, z_G, normal_1, normal_2, approach_C, b1_C, b2_C,
-                          view_ok)
+    return _LocalGeometry(coord_1, coord_2, z_G, normal_1, normal_2, approach_C, b1_C, b2_C, view_ok)
 
 
 @dataclass
@@ -383,8 +386,14 @@ class _RotationScore:
     collisions: np.ndarray
 
 
-def _score_rotation(geometry: _LocalGeometry, z_bands, cos_t: float, sin_t: float,
-                    priors: np.ndarray, params: OrientationParams) -> _RotationScore:
+def _score_rotation(
+    geometry: _LocalGeometry,
+    z_bands,
+    cos_t: float,
+    sin_t: float,
+    priors: np.ndarray,
+    params: OrientationParams,
+) -> _RotationScore:
     """Score the in-plane rotation y_G = cos b1 + sin b2 for every candidate and approach."""
     z_between, z_pads, z_fingers, z_housing, contact_disc = z_bands
     cos_t, sin_t = np.float32(cos_t), np.float32(sin_t)
@@ -397,11 +406,12 @@ def _score_rotation(geometry: _LocalGeometry, z_bands, cos_t: float, sin_t: floa
 
     shift = np.zeros(y_G.shape[:-1], dtype=np.float32)
     if params.center_between_pads:
-        y_low, y_high, any_between = _masked_extent(
-            y_G, between_fingers_xz & (np.abs(y_G) < half_open))
-        shift = np.where(any_between,
-                         np.clip(0.5 * (y_low + y_high), -params.max_center_shift,
-                                 params.max_center_shift), 0.0).astype(np.float32)
+        y_low, y_high, any_between = _masked_extent(y_G, between_fingers_xz & (np.abs(y_G) < half_open))
+        shift = np.where(
+            any_between,
+            np.clip(0.5 * (y_low + y_high), -params.max_center_shift, params.max_center_shift),
+            0.0,
+        ).astype(np.float32)
         y_G -= shift[..., None]
     abs_y_G = np.abs(y_G)
     inside_opening = abs_y_G < half_open
@@ -410,10 +420,15 @@ def _score_rotation(geometry: _LocalGeometry, z_bands, cos_t: float, sin_t: floa
     width = np.where(has_material, y_high - y_low, 0.0)
     support = _count((abs_x_G <= PAD_HALF_WIDTH) & inside_opening & z_pads)
 
-    finger_hits = _count((abs_x_G <= FINGER_HALF_WIDTH + margin) & (abs_y_G >= half_open - margin)
-                         & (abs_y_G <= half_open + FINGER_THICKNESS + margin) & z_fingers)
-    housing_hits = _count((abs_x_G <= HOUSING_HALF_X + margin)
-                          & (abs_y_G <= HOUSING_HALF_Y + margin) & z_housing)
+    finger_hits = _count(
+        (abs_x_G <= FINGER_HALF_WIDTH + margin)
+        & (abs_y_G >= half_open - margin)
+        & (abs_y_G <= half_open + FINGER_THICKNESS + margin)
+        & z_fingers
+    )
+    housing_hits = _count(
+        (abs_x_G <= HOUSING_HALF_X + margin) & (abs_y_G <= HOUSING_HALF_Y + margin) & z_housing
+    )
     collisions = finger_hits + housing_hits
 
     # Antipodality: a surface facing each pad, at pad depth; full credit within
@@ -427,8 +442,9 @@ def _score_rotation(geometry: _LocalGeometry, z_bands, cos_t: float, sin_t: floa
     _, right_alignment, _ = _masked_extent(-normal_y, contact_strip & (y_G < 0))
     cos_outer = np.cos(np.deg2rad(params.contact_cone_deg))
     cos_inner = np.cos(np.deg2rad(params.contact_full_deg))
-    contact_credit = (np.clip((left_alignment - cos_outer) / (cos_inner - cos_outer), 0.0, 1.0)
-                      + np.clip((right_alignment - cos_outer) / (cos_inner - cos_outer), 0.0, 1.0))
+    contact_credit = np.clip((left_alignment - cos_outer) / (cos_inner - cos_outer), 0.0, 1.0) + np.clip(
+        (right_alignment - cos_outer) / (cos_inner - cos_outer), 0.0, 1.0
+    )
     antipodal = 1.0 - params.antipodal_weight + 0.5 * params.antipodal_weight * contact_credit
 
     # Width: flat well below the opening (a 20 mm and a 30 mm part grasp equally well), then
@@ -436,9 +452,14 @@ def _score_rotation(geometry: _LocalGeometry, z_bands, cos_t: float, sin_t: floa
     usable_opening = params.opening - 2.0 * params.width_margin
     width_term = np.clip(1.0 - (width / usable_opening) ** 4, 0.0, 1.0)
     support_term = np.minimum(1.0, support / max(params.min_support_points, 1))
-    quality = (priors[None, :] * geometry.view_ok
-               * np.exp(-collisions / params.collision_tolerance_points)
-               * support_term * width_term * antipodal)
+    quality = (
+        priors[None, :]
+        * geometry.view_ok
+        * np.exp(-collisions / params.collision_tolerance_points)
+        * support_term
+        * width_term
+        * antipodal
+    )
     return _RotationScore(np.clip(quality, 0.0, 1.0), width, shift, collisions)
 
 
@@ -449,12 +470,16 @@ def _evaluate_chunk(points_ext, normals_ext, n_points, tree, candidates, params)
     margin = params.collision_margin
     z = geometry.z_G
     # Depth bands along z_G and the contact-evidence disc, computed once for all rotations.
-    z_bands = ((z >= PALM_Z) & (z <= FINGERTIP_Z),
-               np.abs(z) <= PAD_HALF_LENGTH,
-               (z >= PALM_Z - margin) & (z <= FINGERTIP_Z + margin),
-               (z < PALM_Z) & (z >= PALM_Z - HOUSING_DEPTH - params.approach_sweep),
-               ((geometry.coord_1 ** 2 + geometry.coord_2 ** 2 <= params.contact_radius ** 2)
-                & (np.abs(z) <= PAD_HALF_LENGTH)))
+    z_bands = (
+        (z >= PALM_Z) & (z <= FINGERTIP_Z),
+        np.abs(z) <= PAD_HALF_LENGTH,
+        (z >= PALM_Z - margin) & (z <= FINGERTIP_Z + margin),
+        (z < PALM_Z) & (z >= PALM_Z - HOUSING_DEPTH - params.approach_sweep),
+        (
+            (geometry.coord_1**2 + geometry.coord_2**2 <= params.contact_radius**2)
+            & (np.abs(z) <= PAD_HALF_LENGTH)
+        ),
+    )
 
     num_k, num_a = geometry.view_ok.shape
     best_selection = np.full((num_k, num_a), -np.inf)
@@ -476,18 +501,26 @@ def _evaluate_chunk(points_ext, normals_ext, n_points, tree, candidates, params)
     rows = np.arange(num_k)
     angle = best_angle[rows, best_a][:, None]
     z_axis = geometry.approach_C[rows, best_a]
-    y_axis = (np.cos(angle) * geometry.b1_C[rows, best_a]
-              + np.sin(angle) * geometry.b2_C[rows, best_a])
+    y_axis = np.cos(angle) * geometry.b1_C[rows, best_a] + np.sin(angle) * geometry.b2_C[rows, best_a]
     # The in-plane basis comes from float32 neighbourhood statistics: re-orthonormalise in
     # float64 so that R_CG is a rotation to machine precision (downstream code inverts it).
     y_axis = _normalize(y_axis - np.einsum("kd,kd->k", y_axis, z_axis)[:, None] * z_axis)[0]
     x_axis = np.cross(y_axis, z_axis)
     R_CG = np.stack([x_axis, y_axis, z_axis], axis=-1)
-    p_CG = (points_ext[candidates] + params.grasp_depth * z_axis
-            + best.shift[rows, best_a].astype(np.float64)[:, None] * y_axis)
-    return (R_CG, p_CG, best.quality[rows, best_a].astype(np.float64),
-            best.width[rows, best_a].astype(np.float64), kinds[best_a], tilts[best_a],
-            best.collisions[rows, best_a])
+    p_CG = (
+        points_ext[candidates]
+        + params.grasp_depth * z_axis
+        + best.shift[rows, best_a].astype(np.float64)[:, None] * y_axis
+    )
+    return (
+        R_CG,
+        p_CG,
+        best.quality[rows, best_a].astype(np.float64),
+        best.width[rows, best_a].astype(np.float64),
+        kinds[best_a],
+        tilts[best_a],
+        best.collisions[rows, best_a],
+    )
 
 
 def compute_grasp_orientations(
@@ -530,14 +563,20 @@ def compute_grasp_orientations(
     per_candidate = num_approaches * min(params.max_neighbours, n_points)
     chunk = max(1, _CHUNK_ELEMENTS // per_candidate)
     parts = [
-        _evaluate_chunk(points_ext, normals_ext, n_points, tree,
-                        candidate_indices[start:start + chunk], params)
+        _evaluate_chunk(
+            points_ext, normals_ext, n_points, tree, candidate_indices[start : start + chunk], params
+        )
         for start in range(0, len(candidate_indices), chunk)
     ]
-    R_CG, p_CG, quality, width, kinds, tilts, collisions = (
-        np.concatenate(column) for column in zip(*parts))
+    R_CG, p_CG, quality, width, kinds, tilts, collisions = (np.concatenate(column) for column in zip(*parts))
     quality = np.where(finite[candidate_indices], quality, 0.0)  # no grasp at a NaN point
-    return GraspOrientations(candidate_indices=candidate_indices, R_CG=R_CG, p_CG=p_CG,
-                             quality=quality, width=width, approach_kind=kinds.astype(np.int64),
-                             approach_tilt_deg=tilts.astype(np.float64),
-                             collisions=collisions.astype(np.int64))
+    return GraspOrientations(
+        candidate_indices=candidate_indices,
+        R_CG=R_CG,
+        p_CG=p_CG,
+        quality=quality,
+        width=width,
+        approach_kind=kinds.astype(np.int64),
+        approach_tilt_deg=tilts.astype(np.float64),
+        collisions=collisions.astype(np.int64),
+    )

@@ -99,8 +99,9 @@ def _greedy_nms(positions: np.ndarray, radius: float, max_keep: int) -> np.ndarr
     return np.array(kept, dtype=np.int64)
 
 
-def part_surface_normals(points_C: np.ndarray, normals_C: np.ndarray, indices: np.ndarray,
-                         radius: float) -> np.ndarray:
+def part_surface_normals(
+    points_C: np.ndarray, normals_C: np.ndarray, indices: np.ndarray, radius: float
+) -> np.ndarray:
     """Unit outward normals (K, 3) of the part's surface at points_C[indices]: the mean of the
     camera-facing normals within `radius` of each point, so that a grasp on a handle bar pulls
     along the door's normal rather than along the bar's side or top (the local normal there is
@@ -175,8 +176,14 @@ def propose_grasps(
         X_CG = np.eye(4)
         X_CG[:3, :3] = orientations.R_CG[i]
         X_CG[:3, 3] = orientations.p_CG[i]
-        proposals.append(GraspProposal(
-            X_CG=X_CG, point_index=int(pool[i]), score=float(pool_scores[i]),
-            quality=float(orientations.quality[i]),
-            direction_of_motion_G=direction_G[row], width=float(orientations.width[i])))
+        proposals.append(
+            GraspProposal(
+                X_CG=X_CG,
+                point_index=int(pool[i]),
+                score=float(pool_scores[i]),
+                quality=float(orientations.quality[i]),
+                direction_of_motion_G=direction_G[row],
+                width=float(orientations.width[i]),
+            )
+        )
     return proposals

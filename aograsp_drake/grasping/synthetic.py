@@ -98,40 +98,46 @@ def door_with_bar_handle(
     bar_axis = np.array([0.0, 1.0, 0.0]) if vertical else np.array([1.0, 0.0, 0.0])
     bar_center = np.array([cx, cy, door_distance - bar_offset])
     standoff_axis = np.array([0.0, 0.0, 1.0])
-    standoff_centers = [bar_center + s * 0.4 * bar_length * bar_axis
-                        + np.array([0.0, 0.0, 0.5 * bar_offset]) for s in (-1.0, 1.0)]
+    standoff_centers = [
+        bar_center + s * 0.4 * bar_length * bar_axis + np.array([0.0, 0.0, 0.5 * bar_offset])
+        for s in (-1.0, 1.0)
+    ]
 
     # Oversample by area, then keep what the camera sees.
     density = 4.0 * n_points / (2.0 * door_half_size) ** 2
     door_count = int(density * (2.0 * door_half_size) ** 2)
-    door_points = np.column_stack([
-        rng.uniform(-door_half_size, door_half_size, door_count) + cx,
-        rng.uniform(-door_half_size, door_half_size, door_count) + cy,
-        np.full(door_count, door_distance)])
+    door_points = np.column_stack(
+        [
+            rng.uniform(-door_half_size, door_half_size, door_count) + cx,
+            rng.uniform(-door_half_size, door_half_size, door_count) + cy,
+            np.full(door_count, door_distance),
+        ]
+    )
     door_normals = np.tile([0.0, 0.0, -1.0], (door_count, 1))
     bar_count = int(density * 2.0 * np.pi * bar_radius * bar_length)
-    bar_points, bar_normals = _cylinder_surface(rng, bar_count, bar_center, bar_axis,
-                                                bar_radius, bar_length)
+    bar_points, bar_normals = _cylinder_surface(rng, bar_count, bar_center, bar_axis, bar_radius, bar_length)
     standoff_count = int(density * 2.0 * np.pi * standoff_radius * bar_offset)
-    standoff_parts = [_cylinder_surface(rng, standoff_count, c, standoff_axis, standoff_radius,
-                                        bar_offset) for c in standoff_centers]
+    standoff_parts = [
+        _cylinder_surface(rng, standoff_count, c, standoff_axis, standoff_radius, bar_offset)
+        for c in standoff_centers
+    ]
 
     points = np.vstack([door_points, bar_points] + [p for p, _ in standoff_parts])
     normals = np.vstack([door_normals, bar_normals] + [n for _, n in standoff_parts])
-    labels = np.concatenate([np.full(door_count, DOOR), np.full(bar_count, BAR),
-                             np.full(2 * standoff_count, STANDOFF)])
+    labels = np.concatenate(
+        [np.full(door_count, DOOR), np.full(bar_count, BAR), np.full(2 * standoff_count, STANDOFF)]
+    )
     visible = _front_facing(points, normals)
     # The bar occludes the door and the standoffs; the standoffs occlude the door.
-    visible &= (labels == BAR) | ~_ray_hits_cylinder(points, bar_center, bar_axis, bar_radius,
-                                                      bar_length)
+    visible &= (labels == BAR) | ~_ray_hits_cylinder(points, bar_center, bar_axis, bar_radius, bar_length)
     for center in standoff_centers:
-        visible &= (labels != DOOR) | ~_ray_hits_cylinder(points, center, standoff_axis,
-                                                           standoff_radius, bar_offset)
+        visible &= (labels != DOOR) | ~_ray_hits_cylinder(
+            points, center, standoff_axis, standoff_radius, bar_offset
+        )
     inside_bar = np.linalg.norm(np.cross(points - bar_center, bar_axis), axis=1) < bar_radius
     visible &= ~((labels == STANDOFF) & inside_bar)
     truth = {"bar_axis_C": bar_axis, "bar_center_C": bar_center, "door_z": door_distance}
-    return _finish(rng, points[visible], normals[visible], labels[visible], n_points,
-                   position_noise, truth)
+    return _finish(rng, points[visible], normals[visible], labels[visible], n_points, position_noise, truth)
 
 
 def door_edge_slab(
@@ -166,15 +172,24 @@ def door_edge_slab(
     density = 2.0 * n_points / (front_area + side_area)
     front_count = int(density * front_area)
     side_count = int(density * side_area)
-    front_O = np.column_stack([rng.uniform(-face_width, 0.0, front_count),
-                               rng.uniform(-0.5 * face_height, 0.5 * face_height, front_count),
-                               np.zeros(front_count)])
-    side_O = np.column_stack([np.zeros(side_count),
-                              rng.uniform(-0.5 * face_height, 0.5 * face_height, side_count),
-                              rng.uniform(-thickness, 0.0, side_count)])
+    front_O = np.column_stack(
+        [
+            rng.uniform(-face_width, 0.0, front_count),
+            rng.uniform(-0.5 * face_height, 0.5 * face_height, front_count),
+            np.zeros(front_count),
+        ]
+    )
+    side_O = np.column_stack(
+        [
+            np.zeros(side_count),
+            rng.uniform(-0.5 * face_height, 0.5 * face_height, side_count),
+            rng.uniform(-thickness, 0.0, side_count),
+        ]
+    )
     points_O = np.vstack([front_O, side_O])
-    normals_O = np.vstack([np.tile([0.0, 0.0, 1.0], (front_count, 1)),
-                           np.tile([1.0, 0.0, 0.0], (side_count, 1))])
+    normals_O = np.vstack(
+        [np.tile([0.0, 0.0, 1.0], (front_count, 1)), np.tile([1.0, 0.0, 0.0], (side_count, 1))]
+    )
     labels = np.concatenate([np.full(front_count, FRONT_FACE), np.full(side_count, SIDE_FACE)])
     points_C = (points_O - camera_O) @ R_OC  # R_CO @ (p_O - p_OC), row-wise
     normals_C = normals_O @ R_OC
@@ -182,8 +197,12 @@ def door_edge_slab(
     X_CO = np.eye(4)
     X_CO[:3, :3] = R_CO
     X_CO[:3, 3] = -R_CO @ camera_O
-    truth = {"thickness_axis_C": R_CO @ np.array([0.0, 0.0, 1.0]),
-             "edge_axis_C": R_CO @ np.array([0.0, 1.0, 0.0]),
-             "edge_center_C": R_CO @ (target_O - camera_O), "X_CO": X_CO}
-    return _finish(rng, points_C[visible], normals_C[visible], labels[visible], n_points,
-                   position_noise, truth)
+    truth = {
+        "thickness_axis_C": R_CO @ np.array([0.0, 0.0, 1.0]),
+        "edge_axis_C": R_CO @ np.array([0.0, 1.0, 0.0]),
+        "edge_center_C": R_CO @ (target_O - camera_O),
+        "X_CO": X_CO,
+    }
+    return _finish(
+        rng, points_C[visible], normals_C[visible], labels[visible], n_points, position_noise, truth
+    )

@@ -33,7 +33,9 @@ class AugmentationConfig:
     enabled: bool = True
 
 
-def resample_indices(num_source: int, num_points: int, rng: np.random.Generator, keep: np.ndarray | None = None) -> np.ndarray:
+def resample_indices(
+    num_source: int, num_points: int, rng: np.random.Generator, keep: np.ndarray | None = None
+) -> np.ndarray:
     """Indices into a cloud of num_source points giving exactly num_points points.
 
     keep: the source indices allowed (default all). With more kept points than needed a random
@@ -67,7 +69,11 @@ def augment_cloud(
     points = np.asarray(points_C, dtype=np.float64)
     num_source = len(points)
     if not config.enabled:
-        index = np.arange(num_source) if num_source == config.num_points else resample_indices(num_source, config.num_points, rng)
+        index = (
+            np.arange(num_source)
+            if num_source == config.num_points
+            else resample_indices(num_source, config.num_points, rng)
+        )
         return centre(points[index]), index
     ranges = np.linalg.norm(points, axis=1, keepdims=True)
     rays = points / np.maximum(ranges, 1e-9)
@@ -93,7 +99,9 @@ def first_position(source_index: np.ndarray, num_source: int) -> np.ndarray:
     return position
 
 
-def remap_matches(matches: np.ndarray, index_a: np.ndarray, num_a: int, index_b: np.ndarray, num_b: int) -> np.ndarray:
+def remap_matches(
+    matches: np.ndarray, index_a: np.ndarray, num_a: int, index_b: np.ndarray, num_b: int
+) -> np.ndarray:
     """Source correspondences (K, 2) -> correspondences between the augmented views (K', 2),
     dropping matches whose point was dropped from either view."""
     matches = np.asarray(matches, dtype=np.int64).reshape(-1, 2)

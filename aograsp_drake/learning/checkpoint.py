@@ -93,7 +93,9 @@ def _load_reference_conf(conf_path: Path) -> dict:
     with torch.serialization.safe_globals([argparse.Namespace]):
         conf = _torch_load(conf_path, "cpu", what="conf.pth")
     if not isinstance(conf, argparse.Namespace):
-        raise CheckpointError(f"{conf_path}: expected a pickled argparse.Namespace, got {type(conf).__name__}")
+        raise CheckpointError(
+            f"{conf_path}: expected a pickled argparse.Namespace, got {type(conf).__name__}"
+        )
     fields = ("pn_radius", "pn_nsample", "feat_dim", "dropout_p", "npoint", "frame")
     return {name: getattr(conf, name) for name in fields if hasattr(conf, name)}
 
@@ -102,7 +104,9 @@ def _model_from_hyperparameters(source: Path, hyperparameters: Mapping) -> Point
     """Build the model an on-disk record asks for, or explain why it is incompatible."""
     feat_dim = hyperparameters.get("feat_dim", FEATURE_DIM)
     if feat_dim != FEATURE_DIM:
-        raise CheckpointError(f"{source}: feat_dim {feat_dim!r} is not supported (the network has {FEATURE_DIM})")
+        raise CheckpointError(
+            f"{source}: feat_dim {feat_dim!r} is not supported (the network has {FEATURE_DIM})"
+        )
     radii = hyperparameters.get("pn_radius", DEFAULT_RADII)
     nsamples = hyperparameters.get("pn_nsample", DEFAULT_NSAMPLES)
     dropout_p = hyperparameters.get("dropout_p", DEFAULT_DROPOUT)
@@ -138,11 +142,14 @@ def _check_state_dict(path: Path, state: Mapping[str, torch.Tensor], model: Poin
             for key in wrong_shape[:_SHOWN_KEYS]
         )
         problems.append(f"wrong shapes in {len(wrong_shape)} keys: {details}")
-    wrong_kind = [key for key in common if state[key].is_floating_point() != expected[key].is_floating_point()]
+    wrong_kind = [
+        key for key in common if state[key].is_floating_point() != expected[key].is_floating_point()
+    ]
     if wrong_kind:
         problems.append(f"wrong dtype (float vs integer) in keys: {_key_list(wrong_kind)}")
     non_finite = [
-        key for key in common
+        key
+        for key in common
         if key not in wrong_kind and state[key].is_floating_point() and not torch.isfinite(state[key]).all()
     ]
     if non_finite:
@@ -152,7 +159,9 @@ def _check_state_dict(path: Path, state: Mapping[str, torch.Tensor], model: Poin
 
 
 def load_pointscore_checkpoint(
-    path: str | os.PathLike, map_location: str | torch.device = "cpu", conf_path: str | os.PathLike | None = None
+    path: str | os.PathLike,
+    map_location: str | torch.device = "cpu",
+    conf_path: str | os.PathLike | None = None,
 ) -> tuple[PointScoreNet, dict]:
     """Load a reference or aograsp_drake checkpoint into a `PointScoreNet` (in eval mode).
 
@@ -168,7 +177,9 @@ def load_pointscore_checkpoint(
     state = _torch_load(path, map_location)
     if not isinstance(state, Mapping) or not all(isinstance(key, str) for key in state):
         raise CheckpointError(f"{path} does not hold a state dict (got {type(state).__name__})")
-    not_tensors = [key for key, value in state.items() if key != METADATA_KEY and not isinstance(value, torch.Tensor)]
+    not_tensors = [
+        key for key, value in state.items() if key != METADATA_KEY and not isinstance(value, torch.Tensor)
+    ]
     if not_tensors:
         raise CheckpointError(f"{path}: entries that are not tensors: {_key_list(not_tensors)}")
     state = {key: value for key, value in state.items() if "siamese" not in key}
@@ -198,7 +209,9 @@ def load_pointscore_checkpoint(
     return model.eval(), metadata
 
 
-def save_pointscore_checkpoint(model: PointScoreNet, path: str | os.PathLike, metadata: dict | None = None) -> None:
+def save_pointscore_checkpoint(
+    model: PointScoreNet, path: str | os.PathLike, metadata: dict | None = None
+) -> None:
     """Write model's weights (and a JSON-serialisable metadata dict) to path, atomically.
 
     With metadata=None the file is exactly the 136-tensor reference state dict, loadable by the

@@ -85,7 +85,9 @@ def _as_match_list(matches: torch.Tensor | Sequence[torch.Tensor], batch: int) -
         if matches.ndim == 2 and batch == 1:
             matches = matches[None]
         if matches.ndim != 3 or matches.shape[0] != batch or matches.shape[2] != 2:
-            raise ValueError(f"matches must be (B, K, 2) or a list of B (K_b, 2) tensors, got {tuple(matches.shape)}")
+            raise ValueError(
+                f"matches must be (B, K, 2) or a list of B (K_b, 2) tensors, got {tuple(matches.shape)}"
+            )
         return list(matches)
     matches = list(matches)
     if len(matches) != batch:
@@ -113,7 +115,9 @@ def hardest_contrastive_loss(
     are skipped; if no item has any, the loss is a differentiable 0.
     """
     if features_a.ndim != 3 or features_b.ndim != 3 or features_a.shape[0] != features_b.shape[0]:
-        raise ValueError(f"features must be (B, N, F) with equal B, got {tuple(features_a.shape)}, {tuple(features_b.shape)}")
+        raise ValueError(
+            f"features must be (B, N, F) with equal B, got {tuple(features_a.shape)}, {tuple(features_b.shape)}"
+        )
     batch = features_a.shape[0]
     per_item = []
     for b, item_matches in enumerate(_as_match_list(matches, batch)):
@@ -126,8 +130,13 @@ def hardest_contrastive_loss(
         device = features_a.device
         per_item.append(
             hardest_contrastive_loss_from_samples(
-                features_a[b], features_b[b], item_matches[chosen].to(device),
-                negatives_a.to(device), negatives_b.to(device), margin_pos, margin_neg,
+                features_a[b],
+                features_b[b],
+                item_matches[chosen].to(device),
+                negatives_a.to(device),
+                negatives_b.to(device),
+                margin_pos,
+                margin_neg,
             )
         )
     if not per_item:
@@ -144,8 +153,10 @@ def heatmap_mse_loss(scores: torch.Tensor, heatmap: torch.Tensor) -> torch.Tenso
 
 
 def finetune_loss(
-    mse: torch.Tensor, hardest_contrastive: torch.Tensor | None = None,
-    hc_weight: float = HC_WEIGHT, mse_weight: float = MSE_WEIGHT,
+    mse: torch.Tensor,
+    hardest_contrastive: torch.Tensor | None = None,
+    hc_weight: float = HC_WEIGHT,
+    mse_weight: float = MSE_WEIGHT,
 ) -> torch.Tensor:
     """The paper's fine-tuning objective 3·L_HC + 1·L_MSE; MSE alone when no view pairs exist
     (hardest_contrastive=None, e.g. the no-pre-training ablations or `--no-contrastive`)."""

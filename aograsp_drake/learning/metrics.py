@@ -57,7 +57,9 @@ class PointScoreMetrics:
         """scores, heatmap: (B, N) or (N,) for one cloud."""
         scores, heatmap = scores.detach(), heatmap.detach().to(scores.device)
         if scores.shape != heatmap.shape:
-            raise ValueError(f"scores {tuple(scores.shape)} and heatmap {tuple(heatmap.shape)} differ in shape")
+            raise ValueError(
+                f"scores {tuple(scores.shape)} and heatmap {tuple(heatmap.shape)} differ in shape"
+            )
         if scores.ndim == 1:
             scores, heatmap = scores[None], heatmap[None]
         predicted = scores >= self.score_threshold
@@ -85,12 +87,22 @@ class PointScoreMetrics:
         points = self.true_positives + self.false_positives + self.false_negatives + self.true_negatives
         if points == 0:
             nan = float("nan")
-            return {"fscore": nan, "accuracy": nan, "precision": nan, "recall": nan,
-                    "top1_positive_rate": nan, "positive_fraction": nan, "average_precision": nan,
-                    "best_fscore": nan, "best_threshold": nan, "clouds": 0}
+            return {
+                "fscore": nan,
+                "accuracy": nan,
+                "precision": nan,
+                "recall": nan,
+                "top1_positive_rate": nan,
+                "positive_fraction": nan,
+                "average_precision": nan,
+                "best_fscore": nan,
+                "best_threshold": nan,
+                "clouds": 0,
+            }
         actual_positive = self.true_positives + self.false_negatives
-        precision, recall, fscore = _precision_recall_fscore(self.true_positives, self.false_positives,
-                                                             self.false_negatives)
+        precision, recall, fscore = _precision_recall_fscore(
+            self.true_positives, self.false_positives, self.false_negatives
+        )
         return {
             "fscore": fscore,
             "accuracy": (self.true_positives + self.true_negatives) / points,
@@ -114,8 +126,11 @@ class PointScoreMetrics:
         true_negatives = float(self.negative_histogram[:edge].sum())
         fscore = _precision_recall_fscore(true_positives, false_positives, false_negatives)[2]
         points = true_positives + false_positives + false_negatives + true_negatives
-        return {"calibrated_threshold": edge / HISTOGRAM_BINS, "calibrated_fscore": fscore,
-                "calibrated_accuracy": (true_positives + true_negatives) / points if points else float("nan")}
+        return {
+            "calibrated_threshold": edge / HISTOGRAM_BINS,
+            "calibrated_fscore": fscore,
+            "calibrated_accuracy": (true_positives + true_negatives) / points if points else float("nan"),
+        }
 
     def _ranking_metrics(self) -> dict[str, float]:
         # Thresholds at the bins' lower edges, from the highest down: counts of scores >= each.
@@ -130,8 +145,11 @@ class PointScoreMetrics:
         recall_gain = torch.diff(recall, prepend=recall.new_zeros(1))
         fscore = 2 * precision * recall / (precision + recall).clamp_min(1e-12)
         best = int(fscore.argmax())
-        return {"average_precision": float((recall_gain * precision).sum()), "best_fscore": float(fscore[best]),
-                "best_threshold": (HISTOGRAM_BINS - 1 - best) / HISTOGRAM_BINS}
+        return {
+            "average_precision": float((recall_gain * precision).sum()),
+            "best_fscore": float(fscore[best]),
+            "best_threshold": (HISTOGRAM_BINS - 1 - best) / HISTOGRAM_BINS,
+        }
 
 
 def _precision_recall_fscore(true_positives, false_positives, false_negatives) -> tuple[float, float, float]:
@@ -144,8 +162,10 @@ def _precision_recall_fscore(true_positives, false_positives, false_negatives) -
 
 
 def point_score_metrics(
-    scores: torch.Tensor, heatmap: torch.Tensor,
-    score_threshold: float = SCORE_THRESHOLD, heatmap_threshold: float = HEATMAP_THRESHOLD,
+    scores: torch.Tensor,
+    heatmap: torch.Tensor,
+    score_threshold: float = SCORE_THRESHOLD,
+    heatmap_threshold: float = HEATMAP_THRESHOLD,
 ) -> dict[str, float]:
     """The metrics of one batch of clouds, scores and heatmap (B, N)."""
     accumulator = PointScoreMetrics(score_threshold, heatmap_threshold)

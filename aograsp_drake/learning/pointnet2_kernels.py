@@ -59,7 +59,9 @@ if AVAILABLE:
         return chosen
 
     @njit(cache=True, nogil=True)
-    def ball_query(points_T: np.ndarray, centres_T: np.ndarray, radius_sq: np.float32, nsample: int) -> np.ndarray:
+    def ball_query(
+        points_T: np.ndarray, centres_T: np.ndarray, radius_sq: np.float32, nsample: int
+    ) -> np.ndarray:
         """points_T (B, 3, N), centres_T (B, 3, M) float32 -> (B, M, nsample) int64: per centre
         the first nsample points in index order with squared distance < radius_sq, empty slots
         repeating the first hit, 0s for a centre without any."""

@@ -18,8 +18,8 @@ last-ulp difference), and the FPS kernel's parallel argmax breaks *exact* float 
 order rather than by lowest index. Both only matter for exact float ties.
 
 Two implementations of each rule, bitwise identical: compiled loops (`pointnet2_kernels`,
-Numba; the whole geometry of a 4096-point cloud ~3x faster, `benchmarks/predict_speed.py`) when Numba is importable, else the vectorised NumPy
-code below. `use_compiled_kernels` says which runs.
+Numba; the whole geometry of a 4096-point cloud ~3x faster, `benchmarks/predict_speed.py`) when
+Numba is importable, else the vectorised NumPy code below. `use_compiled_kernels` says which runs.
 
 Layout: everything is point-major, coordinates (B, N, 3) and features (B, N, C), so that a
 gather moves whole contiguous feature rows and the shared MLPs are plain matrix products.
@@ -63,7 +63,9 @@ def squared_distances(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
     return _squared_distances_T(a, b.transpose(1, 2).contiguous())
 
 
-def _squared_distances_np(a_T: np.ndarray, b_T: np.ndarray, out: np.ndarray, scratch: np.ndarray) -> np.ndarray:
+def _squared_distances_np(
+    a_T: np.ndarray, b_T: np.ndarray, out: np.ndarray, scratch: np.ndarray
+) -> np.ndarray:
     """NumPy twin of `_squared_distances_T`: a_T (..., 3, m), b_T (..., 3, n) -> out[..., :m, :n].
 
     out and scratch are preallocated (..., >= m, >= n) buffers, reused across calls so that
@@ -165,7 +167,9 @@ def farthest_point_sample(xyz: torch.Tensor, npoint: int) -> torch.Tensor:
     if xyz.ndim != 3 or xyz.shape[-1] != 3:
         raise ValueError(f"xyz must be (B, N, 3), got {tuple(xyz.shape)}")
     if use_compiled_kernels():
-        return torch.from_numpy(kernels.farthest_point_sample(_coordinates_T(xyz), int(npoint))).to(xyz.device)
+        return torch.from_numpy(kernels.farthest_point_sample(_coordinates_T(xyz), int(npoint))).to(
+            xyz.device
+        )
     points_T = _coordinates_T(xyz)
     chosen = np.stack([_farthest_point_sample_one(cloud, npoint) for cloud in points_T])
     return torch.from_numpy(chosen).to(xyz.device)
@@ -229,7 +233,9 @@ def _three_smallest_among_hits(
     values = np.empty((num_rows, 3), dtype=np.float32)
     idx = np.empty((num_rows, 3), dtype=np.int64)
     rows_with_3 = counts >= 3
-    values[rows_with_3] = ((first3[complete] >> col_bits) & 0x7FFFFFFF).astype(np.int32).view(np.float32).reshape(-1, 3)
+    values[rows_with_3] = (
+        ((first3[complete] >> col_bits) & 0x7FFFFFFF).astype(np.int32).view(np.float32).reshape(-1, 3)
+    )
     idx[rows_with_3] = (first3[complete] & ((1 << col_bits) - 1)).reshape(-1, 3)
     return values, idx, np.flatnonzero(~rows_with_3)
 
@@ -295,7 +301,9 @@ def ball_query_and_three_nn(
         if not with_three_nn:
             continue
         if 8 * len(hit) <= block.size:
-            values, idx, incomplete = _three_smallest_among_hits(block.reshape(-1, num_centres), hit, batch * chunk)
+            values, idx, incomplete = _three_smallest_among_hits(
+                block.reshape(-1, num_centres), hit, batch * chunk
+            )
         else:
             values = np.empty((batch * chunk, 3), dtype=np.float32)
             idx = np.empty((batch * chunk, 3), dtype=np.int64)

@@ -34,7 +34,11 @@ def _shared_mlp(channels: Sequence[int]) -> nn.Sequential:
     """
     layers: list[nn.Module] = []
     for c_in, c_out in zip(channels[:-1], channels[1:]):
-        layers += [nn.Conv2d(c_in, c_out, kernel_size=1, bias=False), nn.BatchNorm2d(c_out), nn.ReLU(inplace=True)]
+        layers += [
+            nn.Conv2d(c_in, c_out, kernel_size=1, bias=False),
+            nn.BatchNorm2d(c_out),
+            nn.ReLU(inplace=True),
+        ]
     return nn.Sequential(*layers)
 
 
@@ -48,8 +52,14 @@ def _batch_norm_last_dim(bn: nn.modules.batchnorm._BatchNorm, x: torch.Tensor) -
             momentum = 1.0 / float(bn.num_batches_tracked)
     use_batch_stats = bn.training or not bn.track_running_stats
     flat = F.batch_norm(
-        x.reshape(-1, x.shape[-1]), bn.running_mean, bn.running_var, bn.weight, bn.bias,
-        use_batch_stats, 0.0 if momentum is None else momentum, bn.eps,
+        x.reshape(-1, x.shape[-1]),
+        bn.running_mean,
+        bn.running_var,
+        bn.weight,
+        bn.bias,
+        use_batch_stats,
+        0.0 if momentum is None else momentum,
+        bn.eps,
     )
     return flat.view(x.shape)
 
@@ -79,7 +89,9 @@ class _PointwiseStack:
             self.folded = []
             for conv, bn in self.pairs:
                 scale = bn.weight * torch.rsqrt(bn.running_var + bn.eps)
-                self.folded.append((conv.weight.flatten(1) * scale[:, None], bn.bias - bn.running_mean * scale))
+                self.folded.append(
+                    (conv.weight.flatten(1) * scale[:, None], bn.bias - bn.running_mean * scale)
+                )
 
     def chunks(self, num_items: int, rows_per_item: int) -> list[slice]:
         """Slices of items (centres or points) to process at a time."""
@@ -155,7 +167,11 @@ class FeaturePropagation(nn.Module):
         self.mlp = _shared_mlp(mlp)
 
     def forward(
-        self, fine_features: torch.Tensor, coarse_features: torch.Tensor, nn_idx: torch.Tensor, nn_weight: torch.Tensor
+        self,
+        fine_features: torch.Tensor,
+        coarse_features: torch.Tensor,
+        nn_idx: torch.Tensor,
+        nn_weight: torch.Tensor,
     ) -> torch.Tensor:
         """(B, n, C_skip), (B, m, C), three-NN of the fine points among the coarse ones
         (B, n, 3) indices and weights -> (B, n, C')."""
@@ -180,7 +196,9 @@ class PointNet2Backbone(nn.Module):
         )
         self.FP_modules = nn.ModuleList(FeaturePropagation(mlp) for mlp in FP_MLPS)
         self.fc_layer = nn.Sequential(
-            nn.Conv1d(128, FEATURE_DIM, kernel_size=1, bias=False), nn.BatchNorm1d(FEATURE_DIM), nn.ReLU(inplace=True)
+            nn.Conv1d(128, FEATURE_DIM, kernel_size=1, bias=False),
+            nn.BatchNorm1d(FEATURE_DIM),
+            nn.ReLU(inplace=True),
         )
 
     @torch.no_grad()
@@ -195,8 +213,12 @@ class PointNet2Backbone(nn.Module):
         points = xyz.detach().to("cpu", torch.float32)
         for sa in self.SA_modules:
             centres = ops.gather_rows(points, ops.farthest_point_sample(points, sa.npoint))
-            neighbour_idx, nn_dist, nn_idx = ops.ball_query_and_three_nn(points, centres, sa.radius, sa.nsample)
-            level = LevelGeometry(points, centres, neighbour_idx, nn_idx, ops.inverse_distance_weights(nn_dist))
+            neighbour_idx, nn_dist, nn_idx = ops.ball_query_and_three_nn(
+                points, centres, sa.radius, sa.nsample
+            )
+            level = LevelGeometry(
+                points, centres, neighbour_idx, nn_idx, ops.inverse_distance_weights(nn_dist)
+            )
             levels.append(LevelGeometry(*(tensor.to(xyz.device) for tensor in level)))
             points = centres
         return levels

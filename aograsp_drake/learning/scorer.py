@@ -44,7 +44,9 @@ class AOGraspNetworkScorer:
         model, metadata = load_pointscore_checkpoint(resolve_checkpoint(path), map_location="cpu")
         return cls(model, metadata, **kwargs)
 
-    def score_points(self, points_C: np.ndarray, normals_C: np.ndarray, rng: np.random.Generator | None = None) -> np.ndarray:
+    def score_points(
+        self, points_C: np.ndarray, normals_C: np.ndarray, rng: np.random.Generator | None = None
+    ) -> np.ndarray:
         points_C = np.asarray(points_C, dtype=np.float64).reshape(-1, 3)
         if len(points_C) == 0:
             return np.zeros(0)
@@ -52,6 +54,8 @@ class AOGraspNetworkScorer:
         threads = torch.get_num_threads()
         torch.set_num_threads(1)
         try:
-            return score_cloud(self.model, points_C, shuffle_like_reference=self.shuffle_like_reference).astype(np.float64)
+            return score_cloud(
+                self.model, points_C, shuffle_like_reference=self.shuffle_like_reference
+            ).astype(np.float64)
         finally:
             torch.set_num_threads(threads)

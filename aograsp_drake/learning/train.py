@@ -22,6 +22,7 @@ Interruptible by design (a background run may be killed at any moment):
 - RUN_DIR/metrics.csv (one row per log interval and per validation) and RUN_DIR/curves.png.
 """
 
+import contextlib
 import csv
 import dataclasses
 import hashlib
@@ -40,7 +41,13 @@ import numpy as np
 import torch
 
 from aograsp_drake.atomic_io import atomic_output
-from aograsp_drake.learning.augment import AugmentationConfig, augment_cloud, centre, remap_matches, self_matches
+from aograsp_drake.learning.augment import (
+    AugmentationConfig,
+    augment_cloud,
+    centre,
+    remap_matches,
+    self_matches,
+)
 from aograsp_drake.learning.checkpoint import load_pointscore_checkpoint, save_pointscore_checkpoint
 from aograsp_drake.learning.losses import (
     DEFAULT_MARGIN_NEG,
@@ -121,13 +128,30 @@ class TrainConfig:
     progress: bool = True
 
     # Settings a resumed run may change; everything else comes from the saved state.
-    RUN_LIMITS = ("epochs", "max_minutes", "max_steps", "checkpoint_minutes", "val_minutes", "val_max_clouds",
-                  "log_every", "device", "threads", "progress", "resume", "data", "out")
+    RUN_LIMITS = (
+        "epochs",
+        "max_minutes",
+        "max_steps",
+        "checkpoint_minutes",
+        "val_minutes",
+        "val_max_clouds",
+        "log_every",
+        "device",
+        "threads",
+        "progress",
+        "resume",
+        "data",
+        "out",
+    )
 
     def augmentation(self) -> AugmentationConfig:
         return AugmentationConfig(
-            num_points=self.num_points, depth_noise_std=self.depth_noise_std, max_dropout=self.max_dropout,
-            max_roll_deg=self.max_roll_deg, centre_offset_std=self.centre_offset_std, enabled=self.augment,
+            num_points=self.num_points,
+            depth_noise_std=self.depth_noise_std,
+            max_dropout=self.max_dropout,
+            max_roll_deg=self.max_roll_deg,
+            centre_offset_std=self.centre_offset_std,
+            enabled=self.augment,
         )
 
     def to_dict(self) -> dict:
@@ -177,7 +201,9 @@ class TrainingSamples(torch.utils.data.Dataset):
         self.seed = config.seed
         self.label_key = "binary" if config.labels == "binary" else "heatmap"
         self.contrastive = config.contrastive and train  # held-out metrics need single clouds
-        self.augmentation = config.augmentation() if train else dataclasses.replace(config.augmentation(), enabled=False)
+        self.augmentation = (
+            config.augmentation() if train else dataclasses.replace(config.augmentation(), enabled=False)
+        )
         self.epoch = 0
 
     def set_epoch(self, epoch: int) -> None:
@@ -202,7 +228,9 @@ class TrainingSamples(torch.utils.data.Dataset):
         if self.contrastive:
             if "points_b" in item and "matches" in item:
                 points_b, source_b = augment_cloud(_as_points(item["points_b"]), rng, self.augmentation)
-                matches = remap_matches(np.asarray(item["matches"]), source, len(points_source), source_b, len(item["points_b"]))
+                matches = remap_matches(
+                    np.asarray(item["matches"]), source, len(points_source), source_b, len(item["points_b"])
+                )
             else:
                 points_b, source_b = augment_cloud(points_source, rng, self.augmentation)
                 matches = self_matches(source, source_b, len(points_source))
@@ -216,8 +244,11 @@ class TrainingSamples(torch.utils.data.Dataset):
         points_a, index_a = augment_cloud(source_a, rng, self.augmentation)
         points_b, index_b = augment_cloud(source_b, rng, self.augmentation)
         matches = remap_matches(np.asarray(item["matches"]), index_a, len(source_a), index_b, len(source_b))
-        return {"points": torch.from_numpy(points_a), "points_b": torch.from_numpy(points_b),
-                "matches": torch.from_numpy(matches)}
+        return {
+            "points": torch.from_numpy(points_a),
+            "points_b": torch.from_numpy(points_b),
+            "matches": torch.from_numpy(matches),
+        }
 
 
 def collate_samples(samples: Sequence[dict]) -> dict:
@@ -229,8 +260,9 @@ def collate_samples(samples: Sequence[dict]) -> dict:
     return batch
 
 
-def epoch_batches(num_items: int, batch_size: int, seed: int, epoch: int,
-                  weights: Sequence[float] | None = None) -> list[list[int]]:
+def epoch_batches(
+    num_items: int, batch_size: int, seed: int, epoch: int, weights: Sequence[float] | None = None
+) -> list[list[int]]:
     """The batches of one epoch: a permutation seeded by (seed, epoch), cut into batch_size
     chunks (the last may be smaller, so that tiny datasets still train). With per-item
     `weights`, the epoch is num_items draws with replacement in proportion to them instead."""
@@ -242,7 +274,7 @@ def epoch_batches(num_items: int, batch_size: int, seed: int, epoch: int,
         if weights.shape != (num_items,) or not bool(torch.all(weights >= 0)) or not bool(weights.sum() > 0):
             raise TrainingError(f"epoch weights must be {num_items} non-negative numbers, not all 0")
         order = torch.multinomial(weights, num_items, replacement=True, generator=generator).tolist()
-    return [order[start:start + batch_size] for start in range(0, num_items, batch_size)]
+    return [order[start : start + batch_size] for start in range(0, num_items, batch_size)]
 
 
 def item_labels(items: torch.utils.data.Dataset, key: str) -> list:
@@ -257,8 +289,9 @@ def sampling_weights(items: torch.utils.data.Dataset, config: TrainConfig) -> li
     """Per-item epoch weights for config.closed_weight, config.min_state_positives and
     config.balance_categories, or None (a plain permutation). With balancing, each category's
     weights sum to the same total."""
-    if config.mode != "finetune" or (config.closed_weight == 1.0 and not config.balance_categories
-                                     and config.min_state_positives <= 0):
+    if config.mode != "finetune" or (
+        config.closed_weight == 1.0 and not config.balance_categories and config.min_state_positives <= 0
+    ):
         return None
     if config.closed_weight < 0:
         raise TrainingError(f"closed_weight must be >= 0, got {config.closed_weight}")
@@ -267,8 +300,10 @@ def sampling_weights(items: torch.utils.data.Dataset, config: TrainConfig) -> li
     if config.min_state_positives > 0:
         weights[np.array(item_labels(items, "positives")) < config.min_state_positives] = 0.0
         if not weights.any():
-            raise TrainingError(f"no training state has min_state_positives={config.min_state_positives} "
-                                "successful grasp trials")
+            raise TrainingError(
+                f"no training state has min_state_positives={config.min_state_positives} "
+                "successful grasp trials"
+            )
     if config.balance_categories:
         categories = np.array(item_labels(items, "category"))
         for category in np.unique(categories):
@@ -287,8 +322,13 @@ def _step_seed(seed: int, step: int) -> int:
 # Steps
 
 
-def training_losses(model: PointScoreNet, batch: dict, config: TrainConfig, generator: torch.Generator | None,
-                    device: torch.device) -> dict[str, torch.Tensor]:
+def training_losses(
+    model: PointScoreNet,
+    batch: dict,
+    config: TrainConfig,
+    generator: torch.Generator | None,
+    device: torch.device,
+) -> dict[str, torch.Tensor]:
     """{"loss", and its parts "hc" / "mse" where used} for one batch (model in train mode)."""
     points = batch["points"].to(device)
     has_pair = "points_b" in batch
@@ -296,10 +336,16 @@ def training_losses(model: PointScoreNet, batch: dict, config: TrainConfig, gene
         # Siamese with shared weights: both views in one pass (BatchNorm sees both).
         both = torch.cat([points, batch["points_b"].to(device)])
         features = model.point_features(both)
-        features_a, features_b = features[: len(points)], features[len(points):]
+        features_a, features_b = features[: len(points)], features[len(points) :]
         hc = hardest_contrastive_loss(
-            features_a, features_b, batch["matches"], config.num_pairs, config.num_negatives,
-            config.margin_pos, config.margin_neg, generator=generator,
+            features_a,
+            features_b,
+            batch["matches"],
+            config.num_pairs,
+            config.num_negatives,
+            config.margin_pos,
+            config.margin_neg,
+            generator=generator,
         )
     else:
         features_a = model.point_features(points)
@@ -329,7 +375,10 @@ def synthetic_clouds(batch: int, num_points: int, seed: int = 0) -> torch.Tensor
 
 
 def measure_training_speed(
-    batch_size: int = 16, num_points: int = 4096, steps: int = _SPEED_TIMED_STEPS, device: str | torch.device = "cpu",
+    batch_size: int = 16,
+    num_points: int = 4096,
+    steps: int = _SPEED_TIMED_STEPS,
+    device: str | torch.device = "cpu",
     pairs: bool = False,
 ) -> dict[str, float]:
     """Speed of finetune-style training steps (forward, MSE backward, Adam step) on synthetic
@@ -360,8 +409,11 @@ def measure_training_speed(
         if step >= _SPEED_WARMUP_STEPS:
             wall += time.perf_counter() - start
             cpu += time.process_time() - start_cpu
-    return {"samples_per_s": batch_size * steps / wall, "samples_per_cpu_s": batch_size * steps / cpu,
-            "seconds_per_step": wall / steps}
+    return {
+        "samples_per_s": batch_size * steps / wall,
+        "samples_per_cpu_s": batch_size * steps / cpu,
+        "seconds_per_step": wall / steps,
+    }
 
 
 def _finite_or_none(value):
@@ -389,8 +441,14 @@ def _finetune_selection_value(metrics: dict) -> float:
 
 
 @torch.no_grad()
-def evaluate(model: PointScoreNet, samples: TrainingSamples, config: TrainConfig, device: torch.device,
-             groups: Sequence[str] | None = None, calibrated_threshold: float | str | None = None) -> dict:
+def evaluate(
+    model: PointScoreNet,
+    samples: TrainingSamples,
+    config: TrainConfig,
+    device: torch.device,
+    groups: Sequence[str] | None = None,
+    calibrated_threshold: float | str | None = None,
+) -> dict:
     """Validation of one held-out split, in eval mode, on at most val_max_clouds clouds spread
     evenly over the split. finetune: point-score metrics against heatmap > 0 (whatever the
     training labels, so the ablations are scored alike); pretrain: the mean L_HC with fixed draws.
@@ -401,21 +459,31 @@ def evaluate(model: PointScoreNet, samples: TrainingSamples, config: TrainConfig
     was_training = model.training
     model.eval()
     count = len(samples)
-    chosen = np.unique(np.linspace(0, count - 1, min(count, config.val_max_clouds)).round().astype(int)) if count else []
+    chosen = (
+        np.unique(np.linspace(0, count - 1, min(count, config.val_max_clouds)).round().astype(int))
+        if count
+        else []
+    )
     try:
         metrics = PointScoreMetrics()
         by_group: dict[str, PointScoreMetrics] = {}
         hc_values = []
         generator = torch.Generator().manual_seed(config.seed)
         for start in range(0, len(chosen), config.batch_size):
-            indices = [int(i) for i in chosen[start:start + config.batch_size]]
+            indices = [int(i) for i in chosen[start : start + config.batch_size]]
             batch = collate_samples([samples[i] for i in indices])
             points = batch["points"].to(device)
             if config.mode == "pretrain":
                 features = model.point_features(torch.cat([points, batch["points_b"].to(device)]))
                 hc = hardest_contrastive_loss(
-                    features[: len(points)], features[len(points):], batch["matches"], config.num_pairs,
-                    config.num_negatives, config.margin_pos, config.margin_neg, generator=generator,
+                    features[: len(points)],
+                    features[len(points) :],
+                    batch["matches"],
+                    config.num_pairs,
+                    config.num_negatives,
+                    config.margin_pos,
+                    config.margin_neg,
+                    generator=generator,
                 )
                 hc_values.append(float(hc) * len(points))
             else:
@@ -431,7 +499,9 @@ def evaluate(model: PointScoreNet, samples: TrainingSamples, config: TrainConfig
         calibrated_threshold = metrics.compute()["best_threshold"]
     result = metrics.compute(calibrated_threshold)
     if groups is not None:
-        result["groups"] = {label: by_group[label].compute(calibrated_threshold) for label in sorted(by_group)}
+        result["groups"] = {
+            label: by_group[label].compute(calibrated_threshold) for label in sorted(by_group)
+        }
     return result
 
 
@@ -455,11 +525,18 @@ def manifest_sha256(data_dir: str | os.PathLike) -> str | None:
 def git_commit() -> str | None:
     """HEAD of the repository this code runs from (+ "-dirty" with uncommitted changes), or None."""
     try:
-        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=10)
+        head = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=10
+        )
         if head.returncode != 0:
             return None
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=REPO_ROOT,
-                               capture_output=True, text=True, timeout=10)
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=REPO_ROOT,
+            capture_output=True,
+            text=True,
+            timeout=10,
+        )
         return head.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
     except (OSError, subprocess.SubprocessError):
         return None
@@ -520,8 +597,11 @@ def plot_curves(metrics_csv: Path, out_png: Path) -> None:
             loss_axes.plot(steps, values, label=label)
     loss_axes.set(xlabel="step", ylabel="training loss", yscale="log", title="training loss")
     for split in EVAL_SPLITS:
-        for column, label in ((f"{split}_fscore", f"{split} F-score"), (f"{split}_top1", f"{split} top-1 on positive"),
-                              (f"{split}_hc", f"{split} L_HC")):
+        for column, label in (
+            (f"{split}_fscore", f"{split} F-score"),
+            (f"{split}_top1", f"{split} top-1 on positive"),
+            (f"{split}_hc", f"{split} L_HC"),
+        ):
             steps, values = series(column)
             if steps:
                 eval_axes.plot(steps, values, marker="o", label=label)
@@ -596,10 +676,9 @@ class _StopRequest:
 
     def __enter__(self):
         for sig in (signal.SIGINT, signal.SIGTERM):
-            try:
+            # Not the main thread: no signal handling, the run still works.
+            with contextlib.suppress(ValueError):
                 self._previous[sig] = signal.signal(sig, self._handle)
-            except ValueError:  # not the main thread: no signal handling, the run still works
-                pass
         return self
 
     def _handle(self, signum, frame):
@@ -630,8 +709,11 @@ def _merged_resume_config(saved: dict, requested: TrainConfig, log: Callable[[st
     for name in TrainConfig.RUN_LIMITS:
         merged[name] = getattr(requested, name)
     requested_values = requested.to_dict()
-    changed = [name for name, value in requested_values.items() if name not in TrainConfig.RUN_LIMITS
-               and name != "init" and value != merged[name]]
+    changed = [
+        name
+        for name, value in requested_values.items()
+        if name not in TrainConfig.RUN_LIMITS and name != "init" and value != merged[name]
+    ]
     if changed:
         log(f"resume: keeping the saved {', '.join(changed)} (only run limits can change on resume)")
     return TrainConfig(**{key: merged[key] for key in requested_values})
@@ -653,7 +735,14 @@ def train(
     after every optimizer step.
     """
     from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
 
     console = Console(stderr=True)
     log = log or (lambda message: console.log(message))
@@ -751,10 +840,16 @@ def train(
         previous = best["value"]
         if previous is None or (value < previous if lower_is_better else value > previous):
             best.update(value=value, metrics=metrics, step=step)
-            save_pointscore_checkpoint(model, run_dir / BEST_NAME, published_metadata({"best": _finite_or_none(dict(best))}))
+            save_pointscore_checkpoint(
+                model, run_dir / BEST_NAME, published_metadata({"best": _finite_or_none(dict(best))})
+            )
 
     def validate() -> dict:
-        row = {"step": step, "epoch": epoch, "wall_minutes": round((elapsed_before + time.monotonic() - run_start) / 60, 3)}
+        row = {
+            "step": step,
+            "epoch": epoch,
+            "wall_minutes": round((elapsed_before + time.monotonic() - run_start) / 60, 3),
+        }
         results = {}
         for split, samples in eval_samples.items():
             metrics = evaluate(model, samples, config, device)
@@ -762,14 +857,26 @@ def train(
             if config.mode == "pretrain":
                 row[f"{split}_hc"] = metrics["hc"]
             else:
-                row.update({f"{split}_fscore": metrics["fscore"], f"{split}_accuracy": metrics["accuracy"],
-                            f"{split}_precision": metrics["precision"], f"{split}_recall": metrics["recall"],
-                            f"{split}_top1": metrics["top1_positive_rate"]})
-            log(f"step {step} {split}: " + ", ".join(f"{k}={v:.4g}" for k, v in metrics.items() if isinstance(v, float)))
+                row.update(
+                    {
+                        f"{split}_fscore": metrics["fscore"],
+                        f"{split}_accuracy": metrics["accuracy"],
+                        f"{split}_precision": metrics["precision"],
+                        f"{split}_recall": metrics["recall"],
+                        f"{split}_top1": metrics["top1_positive_rate"],
+                    }
+                )
+            log(
+                f"step {step} {split}: "
+                + ", ".join(f"{k}={v:.4g}" for k, v in metrics.items() if isinstance(v, float))
+            )
         metrics_log.append(row)
         # Every validated model stays (a few MB each): a later choice is not bound to best.pt's.
-        save_pointscore_checkpoint(model, run_dir / VALIDATED_DIR / f"step_{step:06d}.pt",
-                                   published_metadata({"validation": _finite_or_none(results)}))
+        save_pointscore_checkpoint(
+            model,
+            run_dir / VALIDATED_DIR / f"step_{step:06d}.pt",
+            published_metadata({"validation": _finite_or_none(results)}),
+        )
         if "val" in results:
             if config.mode == "pretrain":
                 consider_best(results["val"]["hc"], True, results)
@@ -778,11 +885,16 @@ def train(
         validated_at[0] = step
         return results
 
-    selection = "val average precision (then top-1)" if config.mode == "finetune" and "val" in eval_samples else (
-        "val L_HC" if "val" in eval_samples else "training-loss average")
-    log(f"{config.mode}: {len(train_items)} training items, held out: "
+    selection = (
+        "val average precision (then top-1)"
+        if config.mode == "finetune" and "val" in eval_samples
+        else ("val L_HC" if "val" in eval_samples else "training-loss average")
+    )
+    log(
+        f"{config.mode}: {len(train_items)} training items, held out: "
         f"{', '.join(f'{k} {len(v)}' for k, v in eval_samples.items()) or 'none'}; device {device}, "
-        f"{torch.get_num_threads()} threads; best.pt by {selection}")
+        f"{torch.get_num_threads()} threads; best.pt by {selection}"
+    )
 
     run_start = time.monotonic()
     last_checkpoint = last_validation = time.monotonic()
@@ -795,13 +907,21 @@ def train(
     weights = sampling_weights(train_items, config)
     batches = epoch_batches(len(train_samples), config.batch_size, config.seed, epoch, weights)
     progress = Progress(
-        TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-        TimeRemainingColumn(), TextColumn("{task.fields[status]}"), console=console,
-        disable=not config.progress, transient=False,
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TimeRemainingColumn(),
+        TextColumn("{task.fields[status]}"),
+        console=console,
+        disable=not config.progress,
+        transient=False,
     )
     loss_generator = torch.Generator()
     with _StopRequest() as stop_request, progress:
-        task = progress.add_task(f"{config.mode} epoch {epoch}", total=len(batches), completed=batch_in_epoch, status="")
+        task = progress.add_task(
+            f"{config.mode} epoch {epoch}", total=len(batches), completed=batch_in_epoch, status=""
+        )
         while True:
             if config.max_steps is not None and step >= config.max_steps:
                 stop_reason = f"max_steps {config.max_steps} reached"
@@ -829,7 +949,11 @@ def train(
             batch_in_epoch += 1
             seconds = time.monotonic() - step_start
             values = {name: value.item() for name, value in losses.items()}
-            loss_ema = values["loss"] if loss_ema is None else _LOSS_EMA * loss_ema + (1 - _LOSS_EMA) * values["loss"]
+            loss_ema = (
+                values["loss"]
+                if loss_ema is None
+                else _LOSS_EMA * loss_ema + (1 - _LOSS_EMA) * values["loss"]
+            )
             interval["steps"] += 1
             interval["samples"] += len(indices)
             interval["seconds"] += seconds
@@ -844,15 +968,21 @@ def train(
                 if steps_this_run >= _SPEED_WARMUP_STEPS + _SPEED_TIMED_STEPS:
                     rate = speed_samples / speed_seconds
                     epoch_minutes = len(train_samples) / rate / 60
-                    log(f"measured speed: {rate:.3g} samples/s (forward+backward+Adam, batch {config.batch_size}, "
+                    log(
+                        f"measured speed: {rate:.3g} samples/s (forward+backward+Adam, batch {config.batch_size}, "
                         f"{config.num_points} points{', view pairs' if 'points_b' in batch else ''}, {device}) "
-                        f"-> {epoch_minutes:.1f} min per epoch of {len(train_samples)} items")
+                        f"-> {epoch_minutes:.1f} min per epoch of {len(train_samples)} items"
+                    )
                     speed_reported = True
-            progress.update(task, advance=1, status=f"loss {values['loss']:.4f}  {len(indices) / seconds:.2f} samples/s")
+            progress.update(
+                task, advance=1, status=f"loss {values['loss']:.4f}  {len(indices) / seconds:.2f} samples/s"
+            )
             if step % config.log_every == 0:
                 count = interval["steps"]
                 row = {
-                    "step": step, "epoch": epoch, "lr": scheduler.get_last_lr()[0],
+                    "step": step,
+                    "epoch": epoch,
+                    "lr": scheduler.get_last_lr()[0],
                     "wall_minutes": round((elapsed_before + time.monotonic() - run_start) / 60, 3),
                     "train_loss": interval["loss"] / count,
                     "train_hc": interval["hc"] / count if math.isfinite(interval["hc"]) else None,
@@ -861,7 +991,9 @@ def train(
                 }
                 metrics_log.append(row)
                 if not config.progress or not console.is_terminal:
-                    log(f"step {step} epoch {epoch}: loss {row['train_loss']:.5f}, {row['samples_per_s']:.2f} samples/s")
+                    log(
+                        f"step {step} epoch {epoch}: loss {row['train_loss']:.5f}, {row['samples_per_s']:.2f} samples/s"
+                    )
                 interval = {"loss": 0.0, "hc": 0.0, "mse": 0.0, "steps": 0, "samples": 0, "seconds": 0.0}
             epoch_done = batch_in_epoch >= len(batches)
             if epoch_done:
@@ -878,17 +1010,30 @@ def train(
                 save_state("epoch" if epoch_done else "timer")
                 last_checkpoint = time.monotonic()
             if epoch_done and epoch < config.epochs:
-                progress.reset(task, total=len(batches), completed=0, description=f"{config.mode} epoch {epoch}")
+                progress.reset(
+                    task, total=len(batches), completed=0, description=f"{config.mode} epoch {epoch}"
+                )
         if not eval_samples and best["value"] is None and loss_ema is not None:
             consider_best(loss_ema, True, {"train_loss_ema": loss_ema})
         # A run that ends by its limits validates its final weights, so best.pt can be them; one
         # stopped by a signal saves and exits at once (the resumed run validates later).
-        if eval_samples and validated_at[0] != step and steps_this_run and not stop_reason.startswith("stopped by"):
+        if (
+            eval_samples
+            and validated_at[0] != step
+            and steps_this_run
+            and not stop_reason.startswith("stopped by")
+        ):
             validate()
         save_state(stop_reason)
     log(f"stopped at step {step} (epoch {epoch}): {stop_reason}; checkpoints in {run_dir}")
-    return {"step": step, "epoch": epoch, "batch_in_epoch": batch_in_epoch, "stop_reason": stop_reason,
-            "best": best, "run_dir": str(run_dir)}
+    return {
+        "step": step,
+        "epoch": epoch,
+        "batch_in_epoch": batch_in_epoch,
+        "stop_reason": stop_reason,
+        "best": best,
+        "run_dir": str(run_dir),
+    }
 
 
 # ---------------------------------------------------------------------------------------------
@@ -902,51 +1047,93 @@ def build_arg_parser():
     parser = argparse.ArgumentParser(
         prog="python -m aograsp_drake.train",
         description="Train the AO-Grasp point predictor: Siamese pre-training (pretrain) or heatmap fine-tuning "
-                    "(finetune). Interruptible: checkpoints atomically; --resume continues exactly.",
+        "(finetune). Interruptible: checkpoints atomically; --resume continues exactly.",
     )
     parser.add_argument("mode", choices=MODES)
     parser.add_argument("--data", required=True, help="a generated AO-Grasp dataset directory")
     parser.add_argument("--out", required=True, help="run directory (checkpoints, metrics.csv, curves.png)")
-    parser.add_argument("--resume", action="store_true", help="continue the run in --out from its train_state.pt")
+    parser.add_argument(
+        "--resume", action="store_true", help="continue the run in --out from its train_state.pt"
+    )
     parser.add_argument("--init", help="initial weights: a checkpoint file or a run directory (its best.pt)")
-    parser.add_argument("--epochs", type=int, default=defaults.epochs, help="total epochs (counting resumed ones)")
+    parser.add_argument(
+        "--epochs", type=int, default=defaults.epochs, help="total epochs (counting resumed ones)"
+    )
     parser.add_argument("--batch-size", type=int, default=defaults.batch_size)
     parser.add_argument("--lr", type=float, default=defaults.lr)
     parser.add_argument("--weight-decay", type=float, default=defaults.weight_decay)
     parser.add_argument("--warmup-steps", type=int, default=defaults.warmup_steps, help="linear LR warm-up")
-    parser.add_argument("--max-minutes", type=float, help="stop (with a checkpoint) after this many minutes of this invocation")
+    parser.add_argument(
+        "--max-minutes",
+        type=float,
+        help="stop (with a checkpoint) after this many minutes of this invocation",
+    )
     parser.add_argument("--max-steps", type=int, help="stop (with a checkpoint) at this total step count")
     parser.add_argument("--checkpoint-minutes", type=float, default=defaults.checkpoint_minutes)
-    parser.add_argument("--val-minutes", type=float, default=defaults.val_minutes,
-                        help="validate at least this often (and at every epoch end)")
+    parser.add_argument(
+        "--val-minutes",
+        type=float,
+        default=defaults.val_minutes,
+        help="validate at least this often (and at every epoch end)",
+    )
     parser.add_argument("--val-max-clouds", type=int, default=defaults.val_max_clouds)
     parser.add_argument("--log-every", type=int, default=defaults.log_every, help="steps per metrics.csv row")
     parser.add_argument("--labels", choices=("dense", "binary"), default=defaults.labels)
-    parser.add_argument("--no-contrastive", dest="contrastive", action="store_false",
-                        help="finetune with L_MSE only (no view pairs)")
-    parser.add_argument("--hc-weight", type=float, default=defaults.hc_weight,
-                        help="weight of L_HC in the fine-tuning loss (paper: 3)")
-    parser.add_argument("--mse-weight", type=float, default=defaults.mse_weight,
-                        help="weight of L_MSE in the fine-tuning loss (paper: 1)")
-    parser.add_argument("--closed-weight", type=float, default=defaults.closed_weight,
-                        help="sampling weight of closed-state clouds relative to open ones (fine-tuning; 1: uniform)")
-    parser.add_argument("--min-state-positives", type=int, default=defaults.min_state_positives,
-                        help="fine-tuning never draws object states with fewer successful grasp trials (0: all)")
-    parser.add_argument("--balance-categories", action="store_true",
-                        help="fine-tuning draws every training category equally often")
+    parser.add_argument(
+        "--no-contrastive",
+        dest="contrastive",
+        action="store_false",
+        help="finetune with L_MSE only (no view pairs)",
+    )
+    parser.add_argument(
+        "--hc-weight",
+        type=float,
+        default=defaults.hc_weight,
+        help="weight of L_HC in the fine-tuning loss (paper: 3)",
+    )
+    parser.add_argument(
+        "--mse-weight",
+        type=float,
+        default=defaults.mse_weight,
+        help="weight of L_MSE in the fine-tuning loss (paper: 1)",
+    )
+    parser.add_argument(
+        "--closed-weight",
+        type=float,
+        default=defaults.closed_weight,
+        help="sampling weight of closed-state clouds relative to open ones (fine-tuning; 1: uniform)",
+    )
+    parser.add_argument(
+        "--min-state-positives",
+        type=int,
+        default=defaults.min_state_positives,
+        help="fine-tuning never draws object states with fewer successful grasp trials (0: all)",
+    )
+    parser.add_argument(
+        "--balance-categories",
+        action="store_true",
+        help="fine-tuning draws every training category equally often",
+    )
     parser.add_argument("--num-points", type=int, default=defaults.num_points)
     parser.add_argument("--no-augment", dest="augment", action="store_false")
     parser.add_argument("--seed", type=int, default=defaults.seed)
     parser.add_argument("--device", choices=("auto", "cpu", "cuda"), default=defaults.device)
-    parser.add_argument("--threads", type=int, help="torch CPU threads (default: the cores this process may use)")
+    parser.add_argument(
+        "--threads", type=int, help="torch CPU threads (default: the cores this process may use)"
+    )
     parser.add_argument("--no-progress", dest="progress", action="store_false")
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_arg_parser().parse_args(argv)
-    config = TrainConfig(**{field.name: getattr(args, field.name) for field in dataclasses.fields(TrainConfig)
-                            if hasattr(args, field.name)})
+    config = TrainConfig(
+        **{
+            field.name: getattr(args, field.name)
+            for field in dataclasses.fields(TrainConfig)
+            if hasattr(args, field.name)
+        }
+    )
     try:
         summary = train(config)
     except TrainingError as error:

@@ -81,11 +81,21 @@ def parse_urdf(path: Path):
         upper = float(limit.get("upper", 0.0)) if limit is not None else 0.0
         if kind == "continuous":
             lower, upper = 0.0, 2 * np.pi
-        joints.append(UrdfJoint(
-            name=joint.get("name"), type=kind, parent=joint.find("parent").get("link"),
-            child=joint.find("child").get("link"), X_PJ=_origin(joint),
-            axis=geo.unit([float(v) for v in axis.get("xyz").split()]) if axis is not None
-            else np.array([1.0, 0, 0]), lower=lower, upper=upper, element=joint))
+        joints.append(
+            UrdfJoint(
+                name=joint.get("name"),
+                type=kind,
+                parent=joint.find("parent").get("link"),
+                child=joint.find("child").get("link"),
+                X_PJ=_origin(joint),
+                axis=geo.unit([float(v) for v in axis.get("xyz").split()])
+                if axis is not None
+                else np.array([1.0, 0, 0]),
+                lower=lower,
+                upper=upper,
+                element=joint,
+            )
+        )
     return tree, links, joints
 
 
@@ -127,8 +137,9 @@ def _geometry_mesh(geometry, base_dir: Path):
     if geometry is None:
         return None
     if (m := geometry.find("mesh")) is not None:
-        loaded = trimesh.load(base_dir / m.get("filename").replace("package://", ""),
-                              force="mesh", process=False)
+        loaded = trimesh.load(
+            base_dir / m.get("filename").replace("package://", ""), force="mesh", process=False
+        )
         scale = [float(v) for v in m.get("scale", "1 1 1").split()]
         loaded.apply_scale(scale)
         return loaded
@@ -141,8 +152,9 @@ def _geometry_mesh(geometry, base_dir: Path):
     return None
 
 
-def derive_metadata(name, links, joints, base_dir: Path, X_OR=np.eye(4), category="External",
-                    semantics=None) -> dict:
+def derive_metadata(
+    name, links, joints, base_dir: Path, X_OR=np.eye(4), category="External", semantics=None
+) -> dict:
     """Metadata (README schema) from URDF joints and geometry; poses in O = X_OR · root."""
     _, poses = link_poses(links, joints)
     vertices = []
@@ -157,25 +169,41 @@ def derive_metadata(name, links, joints, base_dir: Path, X_OR=np.eye(4), categor
     for joint in movable:
         X_OJ = X_OR @ poses[joint.parent] @ joint.X_PJ
         closed = 0.0 if joint.lower <= 0.0 <= joint.upper else joint.lower
-        meta_joints.append({
-            "name": joint.name, "type": "prismatic" if joint.type == "prismatic" else "revolute",
-            "parent": joint.parent, "child": joint.child,
-            "origin": [round(float(v), 6) for v in X_OJ[:3, 3]],
-            "axis": [round(float(v), 6) for v in X_OJ[:3, :3] @ joint.axis],
-            "lower": joint.lower, "upper": joint.upper, "closed_position": closed,
-            "damping": DEFAULT_DAMPING, "spring_stiffness": 0.0, "spring_reference": 0.0,
-        })
+        meta_joints.append(
+            {
+                "name": joint.name,
+                "type": "prismatic" if joint.type == "prismatic" else "revolute",
+                "parent": joint.parent,
+                "child": joint.child,
+                "origin": [round(float(v), 6) for v in X_OJ[:3, 3]],
+                "axis": [round(float(v), 6) for v in X_OJ[:3, :3] @ joint.axis],
+                "lower": joint.lower,
+                "upper": joint.upper,
+                "closed_position": closed,
+                "damping": DEFAULT_DAMPING,
+                "spring_stiffness": 0.0,
+                "spring_reference": 0.0,
+            }
+        )
         kind = kinds.get(joint.child) or ("drawer" if joint.type == "prismatic" else "door")
         parts.append({"link": joint.child, "joint": joint.name, "kind": kind, "handles": []})
     return {
-        "schema_version": 1, "name": name, "category": category,
-        "generator_version": f"external-{EXTERNAL_VERSION}", "seed": None,
+        "schema_version": 1,
+        "name": name,
+        "category": category,
+        "generator_version": f"external-{EXTERNAL_VERSION}",
+        "seed": None,
         "frame": "O: origin at the bottom-centre of the closed object, z up",
         "base_link": "base" if "base" in links else next(iter(links)),
-        "links": list(links), "movable_links": [p["link"] for p in parts],
-        "link_masses": {}, "joints": meta_joints, "parts": parts,
-        "bbox": {"min": [round(float(v), 6) for v in vertices.min(axis=0)],
-                 "max": [round(float(v), 6) for v in vertices.max(axis=0)]},
+        "links": list(links),
+        "movable_links": [p["link"] for p in parts],
+        "link_masses": {},
+        "joints": meta_joints,
+        "parts": parts,
+        "bbox": {
+            "min": [round(float(v), 6) for v in vertices.min(axis=0)],
+            "max": [round(float(v), 6) for v in vertices.max(axis=0)],
+        },
         "closed_configuration": {j["name"]: j["closed_position"] for j in meta_joints},
         "params": {},
     }
@@ -192,23 +220,33 @@ def convex_decomposition(mesh: trimesh.Trimesh, method="auto", max_pieces=16):
     components).
     """
     if method == "auto":
-        method = next((m for m, module in (("coacd", "coacd"), ("vhacd", "vhacdx"))
-                       if _importable(module)), "components")
+        method = next(
+            (m for m, module in (("coacd", "coacd"), ("vhacd", "vhacdx")) if _importable(module)),
+            "components",
+        )
     if method == "coacd":
         import coacd
 
         coacd.set_log_level("error")
         # Lighter search than coacd's defaults: still tens of seconds per part (cached).
-        pieces = coacd.run_coacd(coacd.Mesh(mesh.vertices, mesh.faces), threshold=0.05,
-                                 max_convex_hull=max_pieces, mcts_iterations=60,
-                                 preprocess_resolution=30, seed=0)
+        pieces = coacd.run_coacd(
+            coacd.Mesh(mesh.vertices, mesh.faces),
+            threshold=0.05,
+            max_convex_hull=max_pieces,
+            mcts_iterations=60,
+            preprocess_resolution=30,
+            seed=0,
+        )
         return [trimesh.convex.convex_hull(v) for v, _ in pieces]
     if method == "vhacd":
         import vhacdx
 
-        pieces = vhacdx.compute_vhacd(np.asarray(mesh.vertices, float),
-                                      np.asarray(mesh.faces, np.uint32),
-                                      maxConvexHulls=max_pieces, resolution=100000)
+        pieces = vhacdx.compute_vhacd(
+            np.asarray(mesh.vertices, float),
+            np.asarray(mesh.faces, np.uint32),
+            maxConvexHulls=max_pieces,
+            resolution=100000,
+        )
         return [trimesh.convex.convex_hull(v) for v, _ in pieces]
     if method == "components":
         parts = mesh.split(only_watertight=False) if len(mesh.faces) else []
@@ -294,8 +332,7 @@ def _semantics(folder: Path) -> dict:
     return kinds
 
 
-def load_partnet_mobility(folder, name=None, yaw_deg=0.0, decomposition="auto",
-                          density=DEFAULT_DENSITY):
+def load_partnet_mobility(folder, name=None, yaw_deg=0.0, decomposition="auto", density=DEFAULT_DENSITY):
     """ObjectFiles for a PartNet-Mobility-style folder (see the module docstring)."""
     from aograsp_drake.objects.library import ObjectFiles
 
@@ -311,8 +348,7 @@ def load_partnet_mobility(folder, name=None, yaw_deg=0.0, decomposition="auto",
 
     _atomic_directory(final, write)
     metadata_path = final / "metadata.json"
-    return ObjectFiles(name, final / "model.urdf", metadata_path,
-                       json.loads(metadata_path.read_text()))
+    return ObjectFiles(name, final / "model.urdf", metadata_path, json.loads(metadata_path.read_text()))
 
 
 def _write_partnet(folder, urdf, name, out: Path, yaw_deg, decomposition, density):
@@ -320,9 +356,13 @@ def _write_partnet(folder, urdf, name, out: Path, yaw_deg, decomposition, densit
     root, poses = link_poses(links, joints)
     # O: bottom-centre of the closed object's bounding box, z up, front turned to +x.
     R_OR = _rpy_to_matrix([0, 0, np.radians(yaw_deg)])
-    vertices = np.vstack([trimesh.transform_points(m.vertices, poses[n])
-                          for n, link in links.items()
-                          for m in _link_meshes(link, folder, kinds=("visual", "collision"))])
+    vertices = np.vstack(
+        [
+            trimesh.transform_points(m.vertices, poses[n])
+            for n, link in links.items()
+            for m in _link_meshes(link, folder, kinds=("visual", "collision"))
+        ]
+    )
     vertices = vertices @ R_OR.T
     lo, hi = vertices.min(axis=0), vertices.max(axis=0)
     X_OR = geo.homogeneous(R_OR, -np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, lo[2]]))
@@ -344,8 +384,9 @@ def _write_partnet(folder, urdf, name, out: Path, yaw_deg, decomposition, densit
             path = out / "collision" / f"{link_name}_{k}.obj"
             path.write_bytes(geo.write_obj(piece, crease_angle_deg=0.0))
             collision = ET.SubElement(link, "collision", name=f"collision_{k}")
-            mesh = ET.SubElement(ET.SubElement(collision, "geometry"), "mesh",
-                                 filename=f"collision/{path.name}")
+            mesh = ET.SubElement(
+                ET.SubElement(collision, "geometry"), "mesh", filename=f"collision/{path.name}"
+            )
             ET.SubElement(mesh, "drake:declare_convex")
         if pieces:
             _add_inertial(link, pieces, density)
@@ -362,17 +403,18 @@ def _write_partnet(folder, urdf, name, out: Path, yaw_deg, decomposition, densit
     ET.SubElement(robot, "link", name=base_name)
     fixed = ET.SubElement(robot, "joint", name="base_to_partnet", type="fixed")
     rpy = geo.rotation_to_rpy(X_OR[:3, :3])
-    ET.SubElement(fixed, "origin", xyz=" ".join(f"{v:.6f}" for v in X_OR[:3, 3]),
-                  rpy=" ".join(f"{v:.6f}" for v in rpy))
+    ET.SubElement(
+        fixed, "origin", xyz=" ".join(f"{v:.6f}" for v in X_OR[:3, 3]), rpy=" ".join(f"{v:.6f}" for v in rpy)
+    )
     ET.SubElement(fixed, "parent", link=base_name)
     ET.SubElement(fixed, "child", link=root)
     tree.write(out / "model.urdf", encoding="unicode")
     _, links, joints = parse_urdf(out / "model.urdf")
     meta_file = folder / "meta.json"
-    category = json.loads(meta_file.read_text()).get("model_cat", "External") \
-        if meta_file.exists() else "External"
-    meta = derive_metadata(name, links, joints, folder, category=category,
-                           semantics=_semantics(folder))
+    category = (
+        json.loads(meta_file.read_text()).get("model_cat", "External") if meta_file.exists() else "External"
+    )
+    meta = derive_metadata(name, links, joints, folder, category=category, semantics=_semantics(folder))
     meta["model_file"] = "model.urdf"
     (out / "metadata.json").write_text(json.dumps(meta, indent=1) + "\n")
 
@@ -392,9 +434,16 @@ def _add_inertial(link, pieces, density):
     inertial = ET.SubElement(link, "inertial")
     ET.SubElement(inertial, "origin", xyz=" ".join(f"{v:.6f}" for v in com), rpy="0 0 0")
     ET.SubElement(inertial, "mass", value=f"{mass_total:.6f}")
-    ET.SubElement(inertial, "inertia", ixx=f"{second[0, 0]:.8f}", ixy=f"{second[0, 1]:.8f}",
-                  ixz=f"{second[0, 2]:.8f}", iyy=f"{second[1, 1]:.8f}",
-                  iyz=f"{second[1, 2]:.8f}", izz=f"{second[2, 2]:.8f}")
+    ET.SubElement(
+        inertial,
+        "inertia",
+        ixx=f"{second[0, 0]:.8f}",
+        ixy=f"{second[0, 1]:.8f}",
+        ixz=f"{second[0, 2]:.8f}",
+        iyy=f"{second[1, 1]:.8f}",
+        iyz=f"{second[1, 2]:.8f}",
+        izz=f"{second[2, 2]:.8f}",
+    )
 
 
 def _normalise_joint(joint: UrdfJoint):

@@ -125,21 +125,26 @@ def climbing_hold_mesh(rng: np.random.Generator, footprint, height, flare, textu
     def noise(theta):
         k = np.arange(2, 5)[:, None]
         return 1.0 + np.sum(
-            harmonics[:, :1] * np.cos(k * theta + phase[:, None])
-            + harmonics[:, 1:] * np.sin(k * theta), axis=0)
+            harmonics[:, :1] * np.cos(k * theta + phase[:, None]) + harmonics[:, 1:] * np.sin(k * theta),
+            axis=0,
+        )
 
     # Profile: (depth fraction along +x, radial scale): narrow base, wide belly, domed top.
-    profile = np.array([
-        [0.00, 1.00], [0.15, 1.00 + 0.5 * flare], [0.40, 1.0 + flare], [0.65, 1.0 + flare],
-        [0.82, 0.85 + 0.7 * flare], [0.93, 0.6], [1.00, 0.25],
-    ])
+    profile = np.array(
+        [
+            [0.00, 1.00],
+            [0.15, 1.00 + 0.5 * flare],
+            [0.40, 1.0 + flare],
+            [0.65, 1.0 + flare],
+            [0.82, 0.85 + 0.7 * flare],
+            [0.93, 0.6],
+            [1.00, 0.25],
+        ]
+    )
     ring = superellipse_ring(footprint, 2.4, 36, noise)
     # Slight asymmetric lean so the dome is not centred on the base.
     lean = rng.uniform(-0.15, 0.15, size=2) * np.asarray(footprint)
-    points = [
-        np.column_stack([np.full(len(ring), h * height), ring * s + lean * h])
-        for h, s in profile
-    ]
+    points = [np.column_stack([np.full(len(ring), h * height), ring * s + lean * h]) for h, s in profile]
     points = np.vstack(points)
     hull = trimesh.convex.convex_hull(points)
     if not textured:
@@ -191,9 +196,8 @@ def write_obj(mesh: trimesh.Trimesh, crease_angle_deg: float = 35.0) -> bytes:
     face_normals = np.asarray(mesh.face_normals, dtype=float)
     vertex_normals = np.asarray(mesh.vertex_normals, dtype=float)
     corner_vertex_normals = vertex_normals[faces]  # (F, 3, 3)
-    smooth = (
-        np.einsum("fcj,fj->fc", corner_vertex_normals, face_normals)
-        > np.cos(np.radians(crease_angle_deg))
+    smooth = np.einsum("fcj,fj->fc", corner_vertex_normals, face_normals) > np.cos(
+        np.radians(crease_angle_deg)
     )
     corner_normals = np.where(smooth[..., None], corner_vertex_normals, face_normals[:, None, :])
     corner_normals = np.round(corner_normals.reshape(-1, 3), 4) + 0.0  # "+ 0.0" kills -0.

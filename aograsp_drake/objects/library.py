@@ -37,51 +37,161 @@ def make_object(category: str, seed: int, **overrides) -> ObjectSpec:
 # The real-world-style set (the paper's hardware experiments)
 # ----------------------------------------------------------------------------------------
 _CABINET_BASE = dict(
-    tall=False, width=0.46, depth=0.38, height=0.46, layout="door", wall=0.018,
-    front_thickness=0.019, base_style="none", countertop=False, fronts_match_body=False,
-    body_colour=2, front_colour=7, shelves=1, door_open_deg=120.0, door_damping=0.4,
-    handle_inset=0.045, handle_centred=True,
+    tall=False,
+    width=0.46,
+    depth=0.38,
+    height=0.46,
+    layout="door",
+    wall=0.018,
+    front_thickness=0.019,
+    base_style="none",
+    countertop=False,
+    fronts_match_body=False,
+    body_colour=2,
+    front_colour=7,
+    shelves=1,
+    door_open_deg=120.0,
+    door_damping=0.4,
+    handle_inset=0.045,
+    handle_centred=True,
 )
 _CABINET_HANDLES = {
-    "cylindrical": dict(handle_type="bar", handle_length=0.14, handle_radius=0.009,
-                        handle_clearance=0.035, handle_colour=3),
-    "lshaped": dict(handle_type="lshaped", handle_length=0.12, handle_radius=0.006,
-                    handle_clearance=0.032, handle_width=0.022, handle_colour=1),
-    "smooth_hold": dict(handle_type="hold_smooth", handle_length=0.09, handle_width=0.06,
-                        handle_clearance=0.045, handle_colour=1, handle_shape_seed=11),
-    "textured_hold": dict(handle_type="hold_textured", handle_length=0.095, handle_width=0.062,
-                          handle_clearance=0.045, handle_colour=0, handle_shape_seed=23),
+    "cylindrical": dict(
+        handle_type="bar", handle_length=0.14, handle_radius=0.009, handle_clearance=0.035, handle_colour=3
+    ),
+    "lshaped": dict(
+        handle_type="lshaped",
+        handle_length=0.12,
+        handle_radius=0.006,
+        handle_clearance=0.032,
+        handle_width=0.022,
+        handle_colour=1,
+    ),
+    "smooth_hold": dict(
+        handle_type="hold_smooth",
+        handle_length=0.09,
+        handle_width=0.06,
+        handle_clearance=0.045,
+        handle_colour=1,
+        handle_shape_seed=11,
+    ),
+    "textured_hold": dict(
+        handle_type="hold_textured",
+        handle_length=0.095,
+        handle_width=0.062,
+        handle_clearance=0.045,
+        handle_colour=0,
+        handle_shape_seed=23,
+    ),
 }
 _NAMED = {
-    "microwave_a": ("Microwave", dict(
-        width=0.5, height=0.29, depth=0.38, hinge="left", door_fraction=0.74,
-        door_thickness=0.035, finish="white", door_finish="body", handle_type="bar",
-        handle_length=0.2, handle_radius=0.007, handle_clearance=0.032, handle_colour=1,
-        turntable=True, dial=False)),
-    "microwave_b": ("Microwave", dict(
-        width=0.56, height=0.33, depth=0.42, hinge="left", door_fraction=0.72,
-        door_thickness=0.045, finish="steel", door_finish="black", handle_type="recessed",
-        handle_length=0.15, handle_width=0.056, handle_radius=0.0055, handle_clearance=0.028,
-        handle_colour=1, turntable=True, dial=True)),
-    "drawer": ("StorageFurniture", dict(
-        _CABINET_BASE, layout="drawers", n_drawers=1, width=0.46, depth=0.42, height=0.2,
-        front_colour=0, handle_type="bar", handle_length=0.16, handle_radius=0.007,
-        handle_clearance=0.032, handle_colour=0, drawer_damping=6.0, drawer_travel=0.8)),
-    "toaster_oven": ("Oven", dict(
-        width=0.46, height=0.27, depth=0.36, hinge="down", door_fraction=0.72,
-        door_thickness=0.03, finish="black", door_finish="steel", handle_type="bar",
-        handle_length=0.24, handle_radius=0.006, handle_clearance=0.03, handle_colour=0,
-        turntable=False, dial=True, door_open_deg=88.0, door_damping=0.1)),
-    "cardboard_box": ("Box", dict(style="four_flaps", width=0.42, depth=0.32, height=0.3,
-                                  cardboard=True, flap_open_deg=165.0, damping=0.02)),
+    "microwave_a": (
+        "Microwave",
+        dict(
+            width=0.5,
+            height=0.29,
+            depth=0.38,
+            hinge="left",
+            door_fraction=0.74,
+            door_thickness=0.035,
+            finish="white",
+            door_finish="body",
+            handle_type="bar",
+            handle_length=0.2,
+            handle_radius=0.007,
+            handle_clearance=0.032,
+            handle_colour=1,
+            turntable=True,
+            dial=False,
+        ),
+    ),
+    "microwave_b": (
+        "Microwave",
+        dict(
+            width=0.56,
+            height=0.33,
+            depth=0.42,
+            hinge="left",
+            door_fraction=0.72,
+            door_thickness=0.045,
+            finish="steel",
+            door_finish="black",
+            handle_type="recessed",
+            handle_length=0.15,
+            handle_width=0.056,
+            handle_radius=0.0055,
+            handle_clearance=0.028,
+            handle_colour=1,
+            turntable=True,
+            dial=True,
+        ),
+    ),
+    "drawer": (
+        "StorageFurniture",
+        dict(
+            _CABINET_BASE,
+            layout="drawers",
+            n_drawers=1,
+            width=0.46,
+            depth=0.42,
+            height=0.2,
+            front_colour=0,
+            handle_type="bar",
+            handle_length=0.16,
+            handle_radius=0.007,
+            handle_clearance=0.032,
+            handle_colour=0,
+            drawer_damping=6.0,
+            drawer_travel=0.8,
+        ),
+    ),
+    "toaster_oven": (
+        "Oven",
+        dict(
+            width=0.46,
+            height=0.27,
+            depth=0.36,
+            hinge="down",
+            door_fraction=0.72,
+            door_thickness=0.03,
+            finish="black",
+            door_finish="steel",
+            handle_type="bar",
+            handle_length=0.24,
+            handle_radius=0.006,
+            handle_clearance=0.03,
+            handle_colour=0,
+            turntable=False,
+            dial=True,
+            door_open_deg=88.0,
+            door_damping=0.1,
+        ),
+    ),
+    "cardboard_box": (
+        "Box",
+        dict(
+            style="four_flaps",
+            width=0.42,
+            depth=0.32,
+            height=0.3,
+            cardboard=True,
+            flap_open_deg=165.0,
+            damping=0.02,
+        ),
+    ),
 }
-_NAMED_BUILDERS = {"Microwave": categories.microwave, "StorageFurniture":
-                   categories.storage_furniture, "Oven": categories.microwave,
-                   "Box": categories.box}
+_NAMED_BUILDERS = {
+    "Microwave": categories.microwave,
+    "StorageFurniture": categories.storage_furniture,
+    "Oven": categories.microwave,
+    "Box": categories.box,
+}
 for _handle, _handle_params in _CABINET_HANDLES.items():
     for _hinge in HINGES:
         _NAMED[f"cabinet_{_handle}_hinge_{_hinge}"] = (
-            "StorageFurniture", dict(_CABINET_BASE, hinge=_hinge, **_handle_params))
+            "StorageFurniture",
+            dict(_CABINET_BASE, hinge=_hinge, **_handle_params),
+        )
 
 
 def list_named_objects() -> list[str]:
@@ -152,5 +262,9 @@ def resolve_object(name: str) -> ObjectFiles:
             if not (final / METADATA_FILE).exists():
                 raise
     metadata_path = final / METADATA_FILE
-    return ObjectFiles(name=name, model_path=final / MODEL_FILE, metadata_path=metadata_path,
-                       metadata=json.loads(metadata_path.read_text()))
+    return ObjectFiles(
+        name=name,
+        model_path=final / MODEL_FILE,
+        metadata_path=metadata_path,
+        metadata=json.loads(metadata_path.read_text()),
+    )

@@ -51,7 +51,7 @@ class Params:
     def seed(self, name) -> int:
         return self._take(name, int(self.rng.integers(0, 2**31 - 1)))
 
-    def child(self, name) -> "Params":
+    def child(self, name) -> Params:
         """A sub-stream (for the details of one choice) that shares names and overrides, so
         the number of draws a choice makes never shifts the draws after it."""
         sub = Params(np.random.default_rng(self.seed(f"{name}_stream")), {})
@@ -65,15 +65,30 @@ class Params:
 
 
 # Colours (linear-ish RGB in [0, 1], alpha 1).
-WOODS = [(0.76, 0.60, 0.42), (0.55, 0.38, 0.24), (0.86, 0.76, 0.60), (0.42, 0.29, 0.19),
-         (0.68, 0.50, 0.33)]
-PAINTS = [(0.94, 0.94, 0.92), (0.97, 0.96, 0.93), (0.55, 0.58, 0.60), (0.30, 0.32, 0.35),
-          (0.62, 0.70, 0.66), (0.20, 0.27, 0.38), (0.80, 0.78, 0.72)]
-APPLIANCE = {"white": (0.93, 0.93, 0.93), "black": (0.10, 0.10, 0.11),
-             "steel": (0.70, 0.71, 0.73), "silver": (0.80, 0.81, 0.83)}
+WOODS = [(0.76, 0.60, 0.42), (0.55, 0.38, 0.24), (0.86, 0.76, 0.60), (0.42, 0.29, 0.19), (0.68, 0.50, 0.33)]
+PAINTS = [
+    (0.94, 0.94, 0.92),
+    (0.97, 0.96, 0.93),
+    (0.55, 0.58, 0.60),
+    (0.30, 0.32, 0.35),
+    (0.62, 0.70, 0.66),
+    (0.20, 0.27, 0.38),
+    (0.80, 0.78, 0.72),
+]
+APPLIANCE = {
+    "white": (0.93, 0.93, 0.93),
+    "black": (0.10, 0.10, 0.11),
+    "steel": (0.70, 0.71, 0.73),
+    "silver": (0.80, 0.81, 0.83),
+}
 HANDLE_COLOURS = [(0.78, 0.78, 0.80), (0.12, 0.12, 0.13), (0.70, 0.57, 0.32), (0.55, 0.56, 0.58)]
-HOLD_COLOURS = [(0.90, 0.45, 0.10), (0.20, 0.55, 0.85), (0.85, 0.20, 0.30), (0.95, 0.85, 0.20),
-                (0.30, 0.70, 0.35)]
+HOLD_COLOURS = [
+    (0.90, 0.45, 0.10),
+    (0.20, 0.55, 0.85),
+    (0.85, 0.20, 0.30),
+    (0.95, 0.85, 0.20),
+    (0.30, 0.70, 0.35),
+]
 GLASS = (0.05, 0.06, 0.08, 1.0)
 DARK = (0.12, 0.12, 0.13, 1.0)
 CARDBOARD = (0.72, 0.55, 0.36, 1.0)
@@ -93,26 +108,30 @@ def pick_colour(P: Params, name, palette) -> tuple:
 _HANDLE_RANGES = {
     "bar": dict(length=(0.10, 0.32), radius=(0.005, 0.008), clearance=(0.028, 0.045)),
     "bar_square": dict(length=(0.10, 0.32), radius=(0.005, 0.008), clearance=(0.028, 0.042)),
-    "lshaped": dict(length=(0.09, 0.14), radius=(0.005, 0.007), clearance=(0.028, 0.04),
-                    width=(0.018, 0.026)),
+    "lshaped": dict(
+        length=(0.09, 0.14), radius=(0.005, 0.007), clearance=(0.028, 0.04), width=(0.018, 0.026)
+    ),
     "knob": dict(head_radius=(0.014, 0.021), radius=(0.007, 0.011), clearance=(0.026, 0.034)),
-    "recessed": dict(length=(0.09, 0.18), radius=(0.005, 0.006), clearance=(0.026, 0.032),
-                     width=(0.052, 0.065)),
+    "recessed": dict(
+        length=(0.09, 0.18), radius=(0.005, 0.006), clearance=(0.026, 0.032), width=(0.052, 0.065)
+    ),
     "hold_smooth": dict(length=(0.075, 0.10), width=(0.05, 0.065), clearance=(0.035, 0.05)),
     "hold_textured": dict(length=(0.075, 0.10), width=(0.05, 0.065), clearance=(0.035, 0.05)),
     "tab": dict(length=(0.04, 0.08), radius=(0.0025, 0.004), clearance=(0.03, 0.045)),
 }
 _HARD_HANDLE_RANGES = {
     "knob": dict(head_radius=(0.014, 0.02), radius=(0.006, 0.01), clearance=(0.010, 0.018)),
-    "lshaped": dict(length=(0.08, 0.13), radius=(0.006, 0.008), clearance=(0.014, 0.022),
-                    width=(0.018, 0.024)),
+    "lshaped": dict(
+        length=(0.08, 0.13), radius=(0.006, 0.008), clearance=(0.014, 0.022), width=(0.018, 0.024)
+    ),
     "bar": dict(length=(0.07, 0.12), radius=(0.006, 0.008), clearance=(0.014, 0.02)),
     "wheel": dict(head_radius=(0.05, 0.075), radius=(0.005, 0.007), clearance=(0.012, 0.02)),
 }
 
 
-def sample_handle(P: Params, prefix: str, types, p=None, max_length=None, hard=False,
-                  colours=HANDLE_COLOURS) -> HandleDesign | None:
+def sample_handle(
+    P: Params, prefix: str, types, p=None, max_length=None, hard=False, colours=HANDLE_COLOURS
+) -> HandleDesign | None:
     """A handle design named `prefix` ("none" gives None)."""
     kind = P.choice(f"{prefix}_type", list(types), p=p)
     P = P.child(prefix)

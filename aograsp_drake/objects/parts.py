@@ -31,8 +31,7 @@ class LocalFrame:
     def vector(self, v_F) -> np.ndarray:
         return self.R @ np.asarray(v_F, float)
 
-    def box(self, link: LinkSpec, lo_F, hi_F, rgba=None, density=500.0, tag="body",
-            collide=True):
+    def box(self, link: LinkSpec, lo_F, hi_F, rgba=None, density=500.0, tag="body", collide=True):
         lo_F, hi_F = np.minimum(lo_F, hi_F), np.maximum(lo_F, hi_F)
         center = self.point((lo_F + hi_F) / 2)
         size_F = hi_F - lo_F
@@ -42,10 +41,12 @@ class LocalFrame:
             return link.add_box(center, size, rgba, density, tag, collide=collide)
         return link.add_box(center, size_F, rgba, density, tag, R=self.R, collide=collide)
 
-    def cylinder(self, link: LinkSpec, center_F, radius, length, axis_F, rgba=None,
-                 density=500.0, tag="body"):
-        return link.add_cylinder(self.point(center_F), radius, length, self.vector(axis_F),
-                                 rgba, density, tag)
+    def cylinder(
+        self, link: LinkSpec, center_F, radius, length, axis_F, rgba=None, density=500.0, tag="body"
+    ):
+        return link.add_cylinder(
+            self.point(center_F), radius, length, self.vector(axis_F), rgba, density, tag
+        )
 
     def transform_mesh(self, mesh):
         mesh = mesh.copy()
@@ -56,8 +57,7 @@ class LocalFrame:
 # ----------------------------------------------------------------------------------------
 # Carcasses
 # ----------------------------------------------------------------------------------------
-def add_shell(link: LinkSpec, lo, hi, wall, rgba, density=600.0, open_faces=("+x",),
-              back_wall=None):
+def add_shell(link: LinkSpec, lo, hi, wall, rgba, density=600.0, open_faces=("+x",), back_wall=None):
     """A hollow box between corners lo and hi with walls of thickness `wall` inside them.
 
     `open_faces` lists the faces left open ("+x" front, "+z" top, ...). Sides run the full
@@ -112,9 +112,16 @@ def add_handle(link: LinkSpec, design: HandleDesign, p_surface_O, normal_O, axis
     builder = _HANDLE_BUILDERS[design.type]
     center_H, length, width, depth, clearance, style = builder(link, H, design)
     return HandleSpec(
-        type=design.type, link=link.name, center=H.point(center_H), normal=geo.unit(normal_O),
-        grasp_axis=geo.unit(axis_O), length=float(length), width=float(width),
-        depth=float(depth), clearance=float(clearance), grip_style=style,
+        type=design.type,
+        link=link.name,
+        center=H.point(center_H),
+        normal=geo.unit(normal_O),
+        grasp_axis=geo.unit(axis_O),
+        length=float(length),
+        width=float(width),
+        depth=float(depth),
+        clearance=float(clearance),
+        grip_style=style,
     )
 
 
@@ -122,8 +129,9 @@ def _bar(link, H, d):
     c, r, L = d.clearance, d.radius, d.length
     inset = d.extra.get("standoff_inset", min(0.02, L / 6))
     for y in (-(L / 2 - inset), L / 2 - inset):
-        H.cylinder(link, [(c + r) / 2, y, 0], d.standoff_radius, c + r, [1, 0, 0], d.rgba,
-                   METAL_DENSITY, "handle")
+        H.cylinder(
+            link, [(c + r) / 2, y, 0], d.standoff_radius, c + r, [1, 0, 0], d.rgba, METAL_DENSITY, "handle"
+        )
     if d.type == "bar_square":
         H.box(link, [c, -L / 2, -r], [c + 2 * r, L / 2, r], d.rgba, METAL_DENSITY, "grip")
     else:
@@ -143,8 +151,9 @@ def _lshaped(link, H, d):
 
 def _knob(link, H, d):
     c, rh, th = d.clearance, d.head_radius, 2 * d.radius
-    H.cylinder(link, [c / 2 + 0.002, 0, 0], d.standoff_radius, c + 0.004, [1, 0, 0], d.rgba,
-               METAL_DENSITY, "handle")
+    H.cylinder(
+        link, [c / 2 + 0.002, 0, 0], d.standoff_radius, c + 0.004, [1, 0, 0], d.rgba, METAL_DENSITY, "handle"
+    )
     head = H.transform_mesh(geo.mushroom_knob_mesh(d.standoff_radius, c, rh, th))
     link.add_convex(head, d.rgba, METAL_DENSITY, "grip")
     return [c + th / 2, 0, 0], 2 * rh, 2 * rh, c + th, c, "wrap"
@@ -154,14 +163,22 @@ def _hold(link, H, d):
     """A climbing hold: an irregular convex blob that flares outward (an undercut)."""
     rng = np.random.default_rng(d.seed)
     footprint = (d.length / 2 / 1.25, d.width / 2 / 1.25)
-    visual, hull = geo.climbing_hold_mesh(rng, footprint, d.clearance, flare=0.25,
-                                          textured=d.type == "hold_textured")
-    link.add_convex(H.transform_mesh(hull), d.rgba, PLASTIC_DENSITY, "grip",
-                    visual_mesh_O=H.transform_mesh(visual))
+    visual, hull = geo.climbing_hold_mesh(
+        rng, footprint, d.clearance, flare=0.25, textured=d.type == "hold_textured"
+    )
+    link.add_convex(
+        H.transform_mesh(hull), d.rgba, PLASTIC_DENSITY, "grip", visual_mesh_O=H.transform_mesh(visual)
+    )
     extent = hull.bounds
     centre = (extent[0] + extent[1]) / 2
-    return (centre, extent[1][1] - extent[0][1], extent[1][2] - extent[0][2], extent[1][0],
-            extent[1][0], "pinch")
+    return (
+        centre,
+        extent[1][1] - extent[0][1],
+        extent[1][2] - extent[0][2],
+        extent[1][0],
+        extent[1][0],
+        "pinch",
+    )
 
 
 def _tab(link, H, d):
@@ -178,17 +195,36 @@ def _wheel(link, H, d):
     for k in range(3):
         angle = 2 * np.pi * k / 3 + np.pi / 2
         direction = np.array([0, np.cos(angle), np.sin(angle)])
-        H.cylinder(link, [c + d.radius, *(direction[1:] * spoke / 2)], d.radius, spoke,
-                   direction, d.rgba, METAL_DENSITY, "grip")
+        H.cylinder(
+            link,
+            [c + d.radius, *(direction[1:] * spoke / 2)],
+            d.radius,
+            spoke,
+            direction,
+            d.rgba,
+            METAL_DENSITY,
+            "grip",
+        )
         # Ball ends as deep as the spokes' backs, so the clearance is the same everywhere.
-        link.add_sphere(H.point([c + 1.6 * d.radius, *(direction[1:] * spoke)]),
-                        1.6 * d.radius, d.rgba, METAL_DENSITY, "grip")
+        link.add_sphere(
+            H.point([c + 1.6 * d.radius, *(direction[1:] * spoke)]),
+            1.6 * d.radius,
+            d.rgba,
+            METAL_DENSITY,
+            "grip",
+        )
     return [c + d.radius, 0, spoke / 2], 2 * d.radius, 2 * d.radius, c + 3.2 * d.radius, c, "wrap"
 
 
 _HANDLE_BUILDERS = {
-    "bar": _bar, "bar_square": _bar, "lshaped": _lshaped, "knob": _knob,
-    "hold_smooth": _hold, "hold_textured": _hold, "tab": _tab, "wheel": _wheel,
+    "bar": _bar,
+    "bar_square": _bar,
+    "lshaped": _lshaped,
+    "knob": _knob,
+    "hold_smooth": _hold,
+    "hold_textured": _hold,
+    "tab": _tab,
+    "wheel": _wheel,
 }
 HANDLE_TYPES = tuple(_HANDLE_BUILDERS) + ("recessed",)
 
@@ -196,8 +232,9 @@ HANDLE_TYPES = tuple(_HANDLE_BUILDERS) + ("recessed",)
 # ----------------------------------------------------------------------------------------
 # Panels (door leaves, drawer fronts, lids), optionally with a recessed bar pull
 # ----------------------------------------------------------------------------------------
-def add_panel(link: LinkSpec, F: LocalFrame, lo_F, hi_F, rgba, density, recess=None,
-              recess_rgba=(0.2, 0.2, 0.2, 1.0)):
+def add_panel(
+    link: LinkSpec, F: LocalFrame, lo_F, hi_F, rgba, density, recess=None, recess_rgba=(0.2, 0.2, 0.2, 1.0)
+):
     """A panel box in frame F whose front face is at x_F = hi_F[0] (normal +x_F).
 
     `recess` = (centre_yz, size_yz, depth, bar_radius, bar_axis) cuts a pocket of `depth`
@@ -223,8 +260,13 @@ def add_panel(link: LinkSpec, F: LocalFrame, lo_F, hi_F, rgba, density, recess=N
     if x_pocket > x_back:
         F.box(link, [x_back, y0, z0], [x_pocket, y1, z1], recess_rgba, density)
     else:  # A cup behind the panel.
-        F.box(link, [x_pocket - wall, y0 - wall, z0 - wall], [x_pocket, y1 + wall, z1 + wall],
-              recess_rgba, density)
+        F.box(
+            link,
+            [x_pocket - wall, y0 - wall, z0 - wall],
+            [x_pocket, y1 + wall, z1 + wall],
+            recess_rgba,
+            density,
+        )
         for lo, hi in [
             ([x_pocket, y0 - wall, z0 - wall], [x_back, y0, z1 + wall]),
             ([x_pocket, y1, z0 - wall], [x_back, y1 + wall, z1 + wall]),
@@ -234,22 +276,27 @@ def add_panel(link: LinkSpec, F: LocalFrame, lo_F, hi_F, rgba, density, recess=N
             F.box(link, lo, hi, recess_rgba, density)
     bar_x = x_front - bar_r - 0.002
     if bar_axis == "y":
-        F.cylinder(link, [bar_x, cy, cz], bar_r, sy, [0, 1, 0], recess_rgba, METAL_DENSITY,
-                   "grip")
+        F.cylinder(link, [bar_x, cy, cz], bar_r, sy, [0, 1, 0], recess_rgba, METAL_DENSITY, "grip")
     else:
-        F.cylinder(link, [bar_x, cy, cz], bar_r, sz, [0, 0, 1], recess_rgba, METAL_DENSITY,
-                   "grip")
+        F.cylinder(link, [bar_x, cy, cz], bar_r, sz, [0, 0, 1], recess_rgba, METAL_DENSITY, "grip")
     clearance = (bar_x - bar_r) - x_pocket
     return np.array([bar_x, cy, cz]), clearance
 
 
-def recessed_handle_spec(link: LinkSpec, F: LocalFrame, centre_F, clearance, design,
-                         bar_axis_F, pocket_size_F):
+def recessed_handle_spec(
+    link: LinkSpec, F: LocalFrame, centre_F, clearance, design, bar_axis_F, pocket_size_F
+):
     length, width = pocket_size_F
     return HandleSpec(
-        type="recessed", link=link.name, center=F.point(centre_F), normal=F.vector([1, 0, 0]),
-        grasp_axis=geo.unit(F.vector(bar_axis_F)), length=float(length), width=float(width),
-        depth=-float(clearance + 2 * design.radius), clearance=float(clearance),
+        type="recessed",
+        link=link.name,
+        center=F.point(centre_F),
+        normal=F.vector([1, 0, 0]),
+        grasp_axis=geo.unit(F.vector(bar_axis_F)),
+        length=float(length),
+        width=float(width),
+        depth=-float(clearance + 2 * design.radius),
+        clearance=float(clearance),
         grip_style="wrap",
     )
 
@@ -301,30 +348,32 @@ def add_hinged_panel(links, joints, parts, leaf: HingedPanel) -> PartSpec:
     h = leaf.handle
     if h is not None and h.type == "recessed":
         size = (h.length, h.width) if leaf.handle_axis == "y" else (h.width, h.length)
-        recess = ((along, across), size, h.clearance + 2 * h.radius + 0.002, h.radius,
-                  leaf.handle_axis)
+        recess = ((along, across), size, h.clearance + 2 * h.radius + 0.002, h.radius, leaf.handle_axis)
     if leaf.shape == "disc":
         D.cylinder(link, [(x0 + x1) / 2, L / 2, 0], L / 2, t, [1, 0, 0], leaf.rgba, leaf.density)
         result = None
     else:
-        result = add_panel(link, D, [x0, 0, -W / 2], [x1, L, W / 2], leaf.rgba, leaf.density,
-                           recess)
+        result = add_panel(link, D, [x0, 0, -W / 2], [x1, L, W / 2], leaf.rgba, leaf.density, recess)
     axis_D = [0, 1, 0] if leaf.handle_axis == "y" else [0, 0, 1]
     if result is not None:
         centre_F, clearance = result
-        handles.append(recessed_handle_spec(link, D, centre_F, clearance, h, axis_D,
-                                            (h.length, h.width)))
+        handles.append(recessed_handle_spec(link, D, centre_F, clearance, h, axis_D, (h.length, h.width)))
     elif h is not None and leaf.handle_face == "edge":
-        handles.append(add_handle(link, h, D.point([(x0 + x1) / 2, L, across]), e,
-                                  D.vector([0, 0, 1])))
+        handles.append(add_handle(link, h, D.point([(x0 + x1) / 2, L, across]), e, D.vector([0, 0, 1])))
     elif h is not None:
         handles.append(add_handle(link, h, D.point([x1, along, across]), n, D.vector(axis_D)))
     if leaf.decorate is not None:
         leaf.decorate(link, D, leaf)
     links.append(link)
     joint = JointSpec(
-        name=f"{leaf.name}_hinge", type="revolute", parent=leaf.parent, child=leaf.name,
-        origin=D.p.copy(), axis=np.cross(e, n), upper=leaf.upper, damping=leaf.damping,
+        name=f"{leaf.name}_hinge",
+        type="revolute",
+        parent=leaf.parent,
+        child=leaf.name,
+        origin=D.p.copy(),
+        axis=np.cross(e, n),
+        upper=leaf.upper,
+        damping=leaf.damping,
     )
     joints.append(joint)
     hold_closed_against_gravity(link, joint)
@@ -333,9 +382,28 @@ def add_hinged_panel(links, joints, parts, leaf: HingedPanel) -> PartSpec:
     return part
 
 
-def add_drawer(links, joints, parts, name, opening, front_rect, x_front, box_depth,
-               front_thickness, gap, clearance, wall, rgba, box_rgba, density, handle, upper,
-               damping, handle_axis="y", parent="base"):
+def add_drawer(
+    links,
+    joints,
+    parts,
+    name,
+    opening,
+    front_rect,
+    x_front,
+    box_depth,
+    front_thickness,
+    gap,
+    clearance,
+    wall,
+    rgba,
+    box_rgba,
+    density,
+    handle,
+    upper,
+    damping,
+    handle_axis="y",
+    parent="base",
+):
     """A drawer: a front panel plus an open-top box sliding along +x out of `opening`.
 
     opening = (y0, y1, z0, z1) of the carcass hole on the front plane x = x_front;
@@ -352,13 +420,13 @@ def add_drawer(links, joints, parts, name, opening, front_rect, x_front, box_dep
     axis = [0, 1, 0] if handle_axis == "y" else [0, 0, 1]
     if handle is not None and handle.type == "recessed":
         size = (handle.length, handle.width) if handle_axis == "y" else (handle.width, handle.length)
-        recess = ((cy, cz), size, handle.clearance + 2 * handle.radius + 0.002, handle.radius,
-                  handle_axis)
+        recess = ((cy, cz), size, handle.clearance + 2 * handle.radius + 0.002, handle.radius, handle_axis)
     result = add_panel(link, F, [xf0, fy0, fz0], [xf1, fy1, fz1], rgba, density, recess)
     if result is not None:
         centre, clr = result
-        handles.append(recessed_handle_spec(link, F, centre, clr, handle, axis,
-                                            (handle.length, handle.width)))
+        handles.append(
+            recessed_handle_spec(link, F, centre, clr, handle, axis, (handle.length, handle.width))
+        )
     elif handle is not None:
         handles.append(add_handle(link, handle, [xf1, cy, cz], [1, 0, 0], axis))
     # The box inside the opening, with side clearance; its sides stop below the top.
@@ -368,12 +436,18 @@ def add_drawer(links, joints, parts, name, opening, front_rect, x_front, box_dep
     link.add_box_between([bx0, by0, bz0], [bx1, by1, bz0 + wall], box_rgba, density)
     link.add_box_between([bx0, by0, bz0 + wall], [bx1, by0 + wall, bz1], box_rgba, density)
     link.add_box_between([bx0, by1 - wall, bz0 + wall], [bx1, by1, bz1], box_rgba, density)
-    link.add_box_between([bx0, by0 + wall, bz0 + wall], [bx0 + wall, by1 - wall, bz1], box_rgba,
-                         density)
+    link.add_box_between([bx0, by0 + wall, bz0 + wall], [bx0 + wall, by1 - wall, bz1], box_rgba, density)
     links.append(link)
-    joint = JointSpec(name=f"{name}_slide", type="prismatic", parent=parent, child=name,
-                      origin=np.array([x_front, cy, cz]), axis=np.array([1.0, 0, 0]),
-                      upper=upper, damping=damping)
+    joint = JointSpec(
+        name=f"{name}_slide",
+        type="prismatic",
+        parent=parent,
+        child=name,
+        origin=np.array([x_front, cy, cz]),
+        axis=np.array([1.0, 0, 0]),
+        upper=upper,
+        damping=damping,
+    )
     joints.append(joint)
     part = PartSpec(link=name, joint=joint.name, kind="drawer", handles=handles)
     parts.append(part)
@@ -384,8 +458,11 @@ def rotate_about_axis(v, axis, angles):
     """v rotated by each angle about the unit `axis` (Rodrigues), shape (len(angles), 3)."""
     angles = np.asarray(angles, float)[:, None]
     k = geo.unit(axis)
-    return (v * np.cos(angles) + np.cross(k, v) * np.sin(angles)
-            + np.outer(1 - np.cos(angles[:, 0]), k) * np.dot(k, v))
+    return (
+        v * np.cos(angles)
+        + np.cross(k, v) * np.sin(angles)
+        + np.outer(1 - np.cos(angles[:, 0]), k) * np.dot(k, v)
+    )
 
 
 def gravity_torque(link: LinkSpec, joint: JointSpec, angles, g=9.81) -> np.ndarray:

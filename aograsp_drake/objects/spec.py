@@ -80,11 +80,9 @@ class LinkSpec:
     visuals: list[Visual] = field(default_factory=list)
 
     # --- building helpers: `visual=True` adds the same primitive as a visual mesh. ---
-    def add_box(self, center, size, rgba=None, density=500.0, tag="body", R=np.eye(3),
-                collide=True):
+    def add_box(self, center, size, rgba=None, density=500.0, tag="body", R=np.eye(3), collide=True):
         center, size = np.asarray(center, float), np.asarray(size, float)
-        piece = Collision("box", np.asarray(R, float), center, tuple(size), density=density,
-                          tag=tag)
+        piece = Collision("box", np.asarray(R, float), center, tuple(size), density=density, tag=tag)
         if collide:
             self.collisions.append(piece)
         if rgba is not None:
@@ -96,10 +94,15 @@ class LinkSpec:
         lo, hi = np.minimum(lo, hi), np.maximum(lo, hi)
         return self.add_box((lo + hi) / 2, hi - lo, rgba, density, tag, collide=collide)
 
-    def add_cylinder(self, center, radius, length, axis, rgba=None, density=500.0, tag="body",
-                     collide=True):
-        piece = Collision("cylinder", geo.rotation_z_to(axis), np.asarray(center, float),
-                          (float(radius), float(length)), density=density, tag=tag)
+    def add_cylinder(self, center, radius, length, axis, rgba=None, density=500.0, tag="body", collide=True):
+        piece = Collision(
+            "cylinder",
+            geo.rotation_z_to(axis),
+            np.asarray(center, float),
+            (float(radius), float(length)),
+            density=density,
+            tag=tag,
+        )
         if collide:
             self.collisions.append(piece)
         if rgba is not None:
@@ -107,8 +110,9 @@ class LinkSpec:
         return piece
 
     def add_sphere(self, center, radius, rgba=None, density=500.0, tag="body"):
-        piece = Collision("sphere", np.eye(3), np.asarray(center, float), (float(radius),),
-                          density=density, tag=tag)
+        piece = Collision(
+            "sphere", np.eye(3), np.asarray(center, float), (float(radius),), density=density, tag=tag
+        )
         self.collisions.append(piece)
         if rgba is not None:
             self.visuals.append(Visual(piece.mesh(), rgba))
@@ -116,12 +120,10 @@ class LinkSpec:
 
     def add_convex(self, mesh_O, rgba=None, density=500.0, tag="body", visual_mesh_O=None):
         hull = trimesh.convex.convex_hull(mesh_O.vertices)
-        piece = Collision("convex", np.eye(3), np.zeros(3), (), mesh_O=hull, density=density,
-                          tag=tag)
+        piece = Collision("convex", np.eye(3), np.zeros(3), (), mesh_O=hull, density=density, tag=tag)
         self.collisions.append(piece)
         if rgba is not None:
-            self.visuals.append(Visual(visual_mesh_O if visual_mesh_O is not None else hull,
-                                       rgba))
+            self.visuals.append(Visual(visual_mesh_O if visual_mesh_O is not None else hull, rgba))
         return piece
 
     def add_visual(self, mesh_O, rgba):
@@ -206,5 +208,5 @@ class ObjectSpec:
         vertices = np.vstack([v.mesh_O.vertices for link in self.links for v in link.visuals])
         return np.array([vertices.min(axis=0), vertices.max(axis=0)])
 
-    def replace(self, **changes) -> "ObjectSpec":
+    def replace(self, **changes) -> ObjectSpec:
         return dataclasses.replace(self, **changes)

@@ -35,8 +35,7 @@ def look_at(p_OC, p_OT, up_O=(0.0, 0.0, 1.0)) -> np.ndarray:
 
 def viewing_direction(yaw, elevation) -> np.ndarray:
     """Unit vector from the target to the camera: yaw about +z from +x, elevation up."""
-    return np.array([np.cos(elevation) * np.cos(yaw), np.cos(elevation) * np.sin(yaw),
-                     np.sin(elevation)])
+    return np.array([np.cos(elevation) * np.cos(yaw), np.cos(elevation) * np.sin(yaw), np.sin(elevation)])
 
 
 def fit_distance(bbox_O, direction, fov_y=DEFAULT_FOV_Y, aspect=DEFAULT_ASPECT, margin=0.9):
@@ -46,8 +45,9 @@ def fit_distance(bbox_O, direction, fov_y=DEFAULT_FOV_Y, aspect=DEFAULT_ASPECT, 
     centre = bbox_O.mean(axis=0)
     X_OC = look_at(centre + direction, centre)
     R_OC = X_OC[:3, :3]
-    corners = np.array([[bbox_O[i, 0], bbox_O[j, 1], bbox_O[k, 2]]
-                        for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    corners = np.array(
+        [[bbox_O[i, 0], bbox_O[j, 1], bbox_O[k, 2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)]
+    )
     q_C = (corners - centre) @ R_OC  # Corner offsets in camera axes (z_C toward the target).
     tan_y = np.tan(fov_y / 2) * margin
     tan_x = tan_y * aspect
@@ -56,9 +56,15 @@ def fit_distance(bbox_O, direction, fov_y=DEFAULT_FOV_Y, aspect=DEFAULT_ASPECT, 
     return float(needed.max())
 
 
-def sample_camera_pose(rng: np.random.Generator, bbox_O, yaw_range_deg=YAW_RANGE_DEG,
-                       elevation_range_deg=ELEVATION_RANGE_DEG, distance_range=DISTANCE_RANGE,
-                       fov_y=DEFAULT_FOV_Y, aspect=DEFAULT_ASPECT) -> np.ndarray:
+def sample_camera_pose(
+    rng: np.random.Generator,
+    bbox_O,
+    yaw_range_deg=YAW_RANGE_DEG,
+    elevation_range_deg=ELEVATION_RANGE_DEG,
+    distance_range=DISTANCE_RANGE,
+    fov_y=DEFAULT_FOV_Y,
+    aspect=DEFAULT_ASPECT,
+) -> np.ndarray:
     """A random X_OC looking at the centre of `bbox_O` ([[min xyz], [max xyz]] in O; use
     `posed_bbox(metadata, joint_state)` so that open parts stay in view too)."""
     yaw = np.radians(rng.uniform(*yaw_range_deg))
@@ -72,8 +78,7 @@ def sample_camera_pose(rng: np.random.Generator, bbox_O, yaw_range_deg=YAW_RANGE
 
 def _corners(bbox) -> np.ndarray:
     bbox = np.asarray(bbox, float)
-    return np.array([[bbox[i, 0], bbox[j, 1], bbox[k, 2]]
-                     for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    return np.array([[bbox[i, 0], bbox[j, 1], bbox[k, 2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
 
 
 def posed_bbox(metadata: dict, joint_state: dict | None = None) -> np.ndarray:
@@ -97,7 +102,7 @@ def posed_bbox(metadata: dict, joint_state: dict | None = None) -> np.ndarray:
             continue
         r = corners - origin
         c, s = np.cos(q), np.sin(q)
-        rotated = (r * c + np.cross(axis, r) * s + np.outer(r @ axis, axis) * (1 - c))
+        rotated = r * c + np.cross(axis, r) * s + np.outer(r @ axis, axis) * (1 - c)
         points.append(rotated + origin)
     points = np.vstack(points)
     return np.array([points.min(axis=0), points.max(axis=0)])
@@ -107,8 +112,9 @@ def closed_joint_state(metadata: dict) -> dict[str, float]:
     return {j["name"]: float(j["closed_position"]) for j in metadata["joints"]}
 
 
-def sample_open_joint_state(metadata: dict, rng: np.random.Generator,
-                            min_fraction=0.1, open_probability=0.5) -> dict[str, float]:
+def sample_open_joint_state(
+    metadata: dict, rng: np.random.Generator, min_fraction=0.1, open_probability=0.5
+) -> dict[str, float]:
     """An open state: a random non-empty set of movable joints, each uniform in
     [min_fraction, 1] of its range; the others closed."""
     joints = metadata["joints"]
@@ -126,8 +132,9 @@ def sample_open_joint_state(metadata: dict, rng: np.random.Generator,
     return state
 
 
-def sample_joint_state(metadata: dict, rng: np.random.Generator, closed_probability=0.1,
-                       **kwargs) -> dict[str, float]:
+def sample_joint_state(
+    metadata: dict, rng: np.random.Generator, closed_probability=0.1, **kwargs
+) -> dict[str, float]:
     """Closed with `closed_probability` (the paper: 1 closed + 9 open states per instance),
     else `sample_open_joint_state`."""
     if rng.uniform() < closed_probability:

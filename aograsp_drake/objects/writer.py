@@ -59,7 +59,8 @@ def object_files(spec: ObjectSpec) -> dict[str, bytes]:
                 f'      <visual name="visual_{k}">\n'
                 f"        <geometry><mesh><uri>{path}</uri></mesh></geometry>\n"
                 f"        <material><diffuse>{_v(rgba)}</diffuse></material>\n"
-                f"      </visual>\n")
+                f"      </visual>\n"
+            )
         for k, piece in enumerate(link.collisions):
             mu_static, mu_dynamic = FRICTION["body" if piece.tag == "body" else "handle"]
             if piece.shape == "convex":
@@ -77,7 +78,8 @@ def object_files(spec: ObjectSpec) -> dict[str, bytes]:
                 f"          <drake:mu_static>{_f(mu_static)}</drake:mu_static>\n"
                 f"          <drake:mu_dynamic>{_f(mu_dynamic)}</drake:mu_dynamic>\n"
                 "        </drake:proximity_properties>\n"
-                "      </collision>\n")
+                "      </collision>\n"
+            )
         mass, com, inertia = link.mass_properties()
         link_xml.append(
             f'    <link name="{link.name}">\n'
@@ -88,8 +90,8 @@ def object_files(spec: ObjectSpec) -> dict[str, bytes]:
             f"<ixx>{_f(inertia[0, 0])}</ixx><ixy>{_f(inertia[0, 1])}</ixy>"
             f"<ixz>{_f(inertia[0, 2])}</ixz><iyy>{_f(inertia[1, 1])}</iyy>"
             f"<iyz>{_f(inertia[1, 2])}</iyz><izz>{_f(inertia[2, 2])}</izz></inertia>\n"
-            "      </inertial>\n" + "".join(visual_xml) + "".join(collision_xml) +
-            "    </link>\n")
+            "      </inertial>\n" + "".join(visual_xml) + "".join(collision_xml) + "    </link>\n"
+        )
     joint_xml = [_joint_xml(joint) for joint in spec.joints]
     members = "".join(f"      <drake:member>{link.name}</drake:member>\n" for link in spec.links)
     sdf = (
@@ -99,9 +101,11 @@ def object_files(spec: ObjectSpec) -> dict[str, bytes]:
         "Closed: every joint at q = 0; positive q opens. -->\n"
         '<sdf version="1.9" xmlns:drake="http://drake.mit.edu">\n'
         f'  <model name="{spec.name}">\n'
-        + "".join(link_xml) + "".join(joint_xml) +
-        '    <drake:collision_filter_group name="self">\n' + members +
-        "      <drake:ignored_collision_filter_group>self"
+        + "".join(link_xml)
+        + "".join(joint_xml)
+        + '    <drake:collision_filter_group name="self">\n'
+        + members
+        + "      <drake:ignored_collision_filter_group>self"
         "</drake:ignored_collision_filter_group>\n"
         "    </drake:collision_filter_group>\n"
         "  </model>\n"
@@ -124,16 +128,19 @@ def _primitive_xml(piece) -> str:
     if piece.shape == "box":
         return f"<box><size>{_v(piece.size)}</size></box>"
     if piece.shape == "cylinder":
-        return (f"<cylinder><radius>{_f(piece.size[0])}</radius>"
-                f"<length>{_f(piece.size[1])}</length></cylinder>")
+        return (
+            f"<cylinder><radius>{_f(piece.size[0])}</radius><length>{_f(piece.size[1])}</length></cylinder>"
+        )
     return f"<sphere><radius>{_f(piece.size[0])}</radius></sphere>"
 
 
 def _joint_xml(joint) -> str:
     spring = ""
     if joint.spring_stiffness:
-        spring = (f"<spring_reference>{_f(joint.spring_reference)}</spring_reference>"
-                  f"<spring_stiffness>{_f(joint.spring_stiffness)}</spring_stiffness>")
+        spring = (
+            f"<spring_reference>{_f(joint.spring_reference)}</spring_reference>"
+            f"<spring_stiffness>{_f(joint.spring_stiffness)}</spring_stiffness>"
+        )
     return (
         f'    <joint name="{joint.name}" type="{joint.type}">\n'
         f"      <parent>{joint.parent}</parent>\n"
@@ -145,7 +152,8 @@ def _joint_xml(joint) -> str:
         "<effort>0</effort></limit>\n"
         f"        <dynamics><damping>{_f(joint.damping)}</damping>{spring}</dynamics>\n"
         "      </axis>\n"
-        "    </joint>\n")
+        "    </joint>\n"
+    )
 
 
 def metadata(spec: ObjectSpec) -> dict:
@@ -159,7 +167,7 @@ def metadata(spec: ObjectSpec) -> dict:
         "generator_version": GENERATOR_VERSION,
         "seed": spec.seed,
         "frame": "O: origin at the bottom-centre of the body footprint, z up, +x out of the "
-                 "front; poses are for the closed configuration",
+        "front; poses are for the closed configuration",
         "model_file": MODEL_FILE,
         "base_link": spec.links[0].name,
         "links": [link.name for link in spec.links],
@@ -167,10 +175,16 @@ def metadata(spec: ObjectSpec) -> dict:
         "link_masses": masses,
         "joints": [
             {
-                "name": j.name, "type": j.type, "parent": j.parent, "child": j.child,
-                "origin": _rounded(j.origin), "axis": _rounded(j.axis),
-                "lower": 0.0, "upper": round(float(j.upper), 6),
-                "closed_position": 0.0, "damping": round(float(j.damping), 6),
+                "name": j.name,
+                "type": j.type,
+                "parent": j.parent,
+                "child": j.child,
+                "origin": _rounded(j.origin),
+                "axis": _rounded(j.axis),
+                "lower": 0.0,
+                "upper": round(float(j.upper), 6),
+                "closed_position": 0.0,
+                "damping": round(float(j.damping), 6),
                 "spring_stiffness": round(float(j.spring_stiffness), 6),
                 "spring_reference": round(float(j.spring_reference), 6),
             }
@@ -178,14 +192,21 @@ def metadata(spec: ObjectSpec) -> dict:
         ],
         "parts": [
             {
-                "link": part.link, "joint": part.joint, "kind": part.kind,
+                "link": part.link,
+                "joint": part.joint,
+                "kind": part.kind,
                 "bbox": _bbox_dict(spec.link(part.link)),
                 "handles": [
                     {
-                        "type": h.type, "link": h.link, "center": _rounded(h.center),
-                        "normal": _rounded(h.normal), "grasp_axis": _rounded(h.grasp_axis),
-                        "length": round(h.length, 6), "width": round(h.width, 6),
-                        "depth": round(h.depth, 6), "clearance": round(h.clearance, 6),
+                        "type": h.type,
+                        "link": h.link,
+                        "center": _rounded(h.center),
+                        "normal": _rounded(h.normal),
+                        "grasp_axis": _rounded(h.grasp_axis),
+                        "length": round(h.length, 6),
+                        "width": round(h.width, 6),
+                        "depth": round(h.depth, 6),
+                        "clearance": round(h.clearance, 6),
                         "grip_style": h.grip_style,
                     }
                     for h in part.handles

@@ -30,16 +30,14 @@ class PinholeIntrinsics:
     cy: float
 
     @staticmethod
-    def from_matrix(K: np.ndarray) -> "PinholeIntrinsics":
+    def from_matrix(K: np.ndarray) -> PinholeIntrinsics:
         """From a 3x3 intrinsic matrix [[fx, 0, cx], [0, fy, cy], [0, 0, 1]]."""
         K = np.asarray(K, dtype=float)
         if K.shape != (3, 3):
             raise ValueError(f"intrinsic matrix must be 3x3, got {K.shape}")
-        return PinholeIntrinsics(
-            fx=float(K[0, 0]), fy=float(K[1, 1]), cx=float(K[0, 2]), cy=float(K[1, 2])
-        )
+        return PinholeIntrinsics(fx=float(K[0, 0]), fy=float(K[1, 1]), cx=float(K[0, 2]), cy=float(K[1, 2]))
 
-    def cropped(self, u0: int, v0: int) -> "PinholeIntrinsics":
+    def cropped(self, u0: int, v0: int) -> PinholeIntrinsics:
         """Intrinsics of the sub-image whose top-left pixel is (u0, v0)."""
         return PinholeIntrinsics(self.fx, self.fy, self.cx - u0, self.cy - v0)
 
@@ -129,9 +127,7 @@ def flying_pixel_mask(
     return flying
 
 
-def mask_window(
-    mask: np.ndarray, margin: int
-) -> tuple[slice, slice] | None:
+def mask_window(mask: np.ndarray, margin: int) -> tuple[slice, slice] | None:
     """(rows, cols) slices of the mask's bounding box grown by `margin` pixels and
     clipped to the image, or None for an empty mask. Cropping first makes the
     per-pixel work proportional to the object, not to the image."""
@@ -176,16 +172,12 @@ def depth_to_cloud(
     num_target_pixels = int(np.count_nonzero(mask))
     window = mask_window(mask, margin=1)  # 1 px so the filter sees the neighbours
     if window is None:
-        return DepthCloud(
-            np.zeros((0, 3), np.float32), np.zeros((0, 2), np.int32), 0, 0
-        )
+        return DepthCloud(np.zeros((0, 3), np.float32), np.zeros((0, 2), np.int32), 0, 0)
     rows, cols = window
     depth_win = depth_with_invalid_as_nan(depth[window], min_depth, max_depth)
     keep = mask[window] & ~np.isnan(depth_win)
     if flying_pixel_threshold is not None:
-        keep &= ~flying_pixel_mask(
-            depth_win, flying_pixel_threshold, flying_pixel_connectivity
-        )
+        keep &= ~flying_pixel_mask(depth_win, flying_pixel_threshold, flying_pixel_connectivity)
     v_local, u_local = np.nonzero(keep)
     z = depth_win[v_local, u_local]
     u = (u_local + cols.start).astype(np.int32)

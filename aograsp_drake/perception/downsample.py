@@ -41,15 +41,11 @@ def farthest_point_indices(points: np.ndarray, num_samples: int) -> np.ndarray:
         raise ValueError(f"cannot draw {num_samples} FPS samples from {n} points")
     if num_samples == n:
         return np.arange(n, dtype=np.int64)
-    indices = fpsample.bucket_fps_kdline_sampling(
-        points, num_samples, h=_kdline_height(n), start_idx=0
-    )
+    indices = fpsample.bucket_fps_kdline_sampling(points, num_samples, h=_kdline_height(n), start_idx=0)
     return indices.astype(np.int64)
 
 
-def repetition_indices(
-    num_input_points: int, num_points: int, rng: np.random.Generator
-) -> np.ndarray:
+def repetition_indices(num_input_points: int, num_points: int, rng: np.random.Generator) -> np.ndarray:
     """Indices that repeat 0..n-1 to reach num_points >= n (see module doc)."""
     n = num_input_points
     if not 0 < n <= num_points:
@@ -82,7 +78,5 @@ def downsample_to_count(
     if n >= num_points:
         indices = farthest_point_indices(points, num_points)
     else:
-        indices = repetition_indices(
-            n, num_points, rng if rng is not None else np.random.default_rng(0)
-        )
+        indices = repetition_indices(n, num_points, rng if rng is not None else np.random.default_rng(0))
     return points[indices], indices

@@ -107,9 +107,7 @@ class DepthNoiseConfig:
         return dataclasses.replace(self, **changes)
 
 
-def depth_edge_mask(
-    depth_nan: np.ndarray, label: np.ndarray, relative_jump: float
-) -> np.ndarray:
+def depth_edge_mask(depth_nan: np.ndarray, label: np.ndarray, relative_jump: float) -> np.ndarray:
     """True where a 4-neighbour has another label, another validity, or a depth
     more than `relative_jump` times this pixel's depth away. Image borders are
     not edges."""

@@ -43,9 +43,7 @@ class SegmentedCloud:
     warning: str | None = None
 
     @staticmethod
-    def empty(
-        warning: str, num_target_pixels: int = 0, num_valid_pixels: int = 0
-    ) -> "SegmentedCloud":
+    def empty(warning: str, num_target_pixels: int = 0, num_valid_pixels: int = 0) -> SegmentedCloud:
         no_points = np.zeros((0, 3), dtype=np.float32)
         return SegmentedCloud(
             points_C=no_points,
@@ -130,9 +128,7 @@ def extract_segmented_cloud(
     margin = (noise.margin_px() if noise_enabled else 0) + 1
     window = mask_window(mask, margin)
     if window is None:
-        return SegmentedCloud.empty(
-            f"no pixels carry the target labels {sorted(set(target_labels))}"
-        )
+        return SegmentedCloud.empty(f"no pixels carry the target labels {sorted(set(target_labels))}")
     rows, cols = window
     depth_window = depth[window]
     label_window = label[window]
@@ -163,9 +159,7 @@ def extract_segmented_cloud(
     # Fit normals on the unique resampled points: with repetition, duplicates
     # would only shrink each neighbourhood.
     unique_indices, inverse = np.unique(indices, return_inverse=True)
-    normals_C = estimate_normals(
-        cloud.points_C[unique_indices], num_normal_neighbors
-    )[inverse]
+    normals_C = estimate_normals(cloud.points_C[unique_indices], num_normal_neighbors)[inverse]
 
     R_WC = X_WC[:3, :3]
     p_WC = X_WC[:3, 3]
