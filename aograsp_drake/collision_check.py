@@ -5,34 +5,36 @@ that cloud.
 """
 
 import numpy as np
-from pydrake.multibody.parsing import ModelDirectives, ProcessModelDirectives
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.framework import DiagramBuilder
 
-from aograsp_drake.scenario import Scenario
-from aograsp_drake.station import (
+from aograsp_drake.objects import ObjectFiles
+from aograsp_drake.plant_assembly import (
     PANDA,
-    ObjectModel,
-    add_floor,
-    add_object_support,
-    filter_self_collisions,
-    make_parser,
-    robot_directives,
+    AddPlantContents,
+    FilterRobotSelfCollisions,
+    PlantContents,
+    object_support_box,
 )
+from aograsp_drake.scenario import Scenario
+
+
+def planning_contents(scenario: Scenario, object_files: ObjectFiles | None) -> PlantContents:
+    """The robot and the static scene it knows: the floor and the object's support, not the
+    object itself."""
+    support = None
+    if object_files is not None:
+        support = object_support_box(scenario.object.pose.GetDeterministicValue(), object_files.metadata)
+    return PlantContents(robot_base_pose=scenario.robot.base_pose, obstacles=[support] if support else [])
 
 
 class EnvironmentCollisionChecker:
-    def __init__(self, scenario: Scenario, object_model: ObjectModel | None):
+    def __init__(self, scenario: Scenario, object_files: ObjectFiles | None):
         builder = DiagramBuilder()
         plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(time_step=0.0), builder)
-        ProcessModelDirectives(
-            ModelDirectives(directives=robot_directives(scenario.robot)), plant, make_parser(plant)
-        )
-        add_floor(plant)
-        if object_model is not None:
-            add_object_support(plant, scenario.object.pose.GetDeterministicValue(), object_model.metadata)
+        AddPlantContents(plant, planning_contents(scenario, object_files))
         plant.Finalize()
-        filter_self_collisions(plant, scene_graph)
+        FilterRobotSelfCollisions(plant, scene_graph)
         self._diagram = builder.Build()
         self._context = self._diagram.CreateDefaultContext()
         self._plant = plant

@@ -2,7 +2,8 @@
 
 With an object:  camera -> SegmentedCloudExtractor -> GraspProposer (the policy's point scorer)
 -> GraspPlanner -> OperationalSpaceController -> station, and an EpisodeMonitor for scoring.
-Without an object the arm just holds its posture (a station smoke test).
+Without an object, or when asked to (`hold_still`), the arm just holds its posture (a station
+smoke test).
 """
 
 import numpy as np
@@ -14,10 +15,11 @@ from pydrake.systems.primitives import ConstantValueSource, ConstantVectorSource
 
 from aograsp_drake.collision_check import EnvironmentCollisionChecker
 from aograsp_drake.grasping import make_policy_scorer
+from aograsp_drake.plant_assembly import GRIPPER, OBJECT, PANDA, MakeArmControllerPlant, body_indices
 from aograsp_drake.scenario import Scenario, ScenarioError
-from aograsp_drake.station import GRIPPER, OBJECT, PANDA, MakeStation, ObjectModel, make_arm_controller_plant
+from aograsp_drake.station import MakeStation, resolve_scenario_object
 from aograsp_drake.systems.episode_monitor import EpisodeMonitor, PartInfo
-from aograsp_drake.systems.grasp_planner import GraspPlanner, PlannerParams
+from aograsp_drake.systems.grasp_planner import GraspPlanner
 from aograsp_drake.systems.grasp_proposer import GraspProposer
 from aograsp_drake.systems.operational_space_controller import OperationalSpaceController
 from aograsp_drake.systems.segmented_cloud_extractor import SegmentedCloudExtractor
@@ -29,7 +31,7 @@ def MakeHoldController(scenario: Scenario, builder: DiagramBuilder, station) -> 
     Drake's InverseDynamicsController (C++, no Python in the step loop) on a separate arm plant
     that knows the gripper's inertia but not the object.
     """
-    controller_plant = make_arm_controller_plant(scenario)
+    controller_plant = MakeArmControllerPlant(scenario.robot.base_pose)
     kp = np.full(7, scenario.robot.hold_kp)
     kd = np.full(7, scenario.robot.hold_kd)
     controller = builder.AddSystem(
@@ -42,7 +44,7 @@ def MakeHoldController(scenario: Scenario, builder: DiagramBuilder, station) -> 
     builder.Connect(station.GetOutputPort(f"{PANDA}.state"), controller.get_input_port_estimated_state())
     builder.Connect(desired.get_output_port(), controller.get_input_port_desired_state())
     builder.Connect(controller.get_output_port_control(), station.GetInputPort(f"{PANDA}.torque"))
-    opening = builder.AddSystem(ConstantVectorSource([scenario.robot.initial_gripper_opening]))
+    opening = builder.AddSystem(ConstantVectorSource([scenario.gripper.initial_opening]))
     opening.set_name("gripper_opening")
     builder.Connect(opening.get_output_port(), station.GetInputPort(f"{GRIPPER}.command"))
 
@@ -71,10 +73,6 @@ def object_parts(plant) -> list[PartInfo]:
     ]
 
 
-def _body_indices(plant, instance_name: str) -> list[int]:
-    return [int(i) for i in plant.GetBodyIndices(plant.GetModelInstanceByName(instance_name))]
-
-
 def MakePolicyScorer(scenario: Scenario):
     """The policy's point scorer; a missing or incompatible checkpoint is a scenario error."""
     try:
@@ -92,7 +90,7 @@ def _AddPerception(builder: DiagramBuilder, scenario: Scenario, station, meshcat
     extractor = builder.AddSystem(
         SegmentedCloudExtractor.FromRgbdSensor(
             sensor,
-            _body_indices(plant, OBJECT),
+            body_indices(plant, OBJECT),
             num_points=scenario.perception.num_points,
             noise=noise if noise.enabled else None,
             seed=scenario.random_seed,
@@ -111,7 +109,7 @@ def _AddPerception(builder: DiagramBuilder, scenario: Scenario, station, meshcat
     proposer = builder.AddSystem(
         GraspProposer(
             MakePolicyScorer(scenario),
-            top_k=scenario.policy.top_k,
+            scenario.proposals,
             seed=scenario.random_seed,
             meshcat=meshcat,
         )
@@ -134,15 +132,22 @@ def _AddFixedProposals(builder: DiagramBuilder, proposals: list):
 def MakeEpisodeDiagram(
     scenario: Scenario,
     meshcat: Meshcat | None = None,
-    object_model: ObjectModel | None = None,
+    hold_still: bool = False,
     fixed_proposals: list | None = None,
 ) -> Diagram:
-    """`fixed_proposals` (a list of WorldGraspProposal) replaces perception and the policy:
-    the planner gets exactly these grasps, e.g. a hand-placed one in a test or a demo."""
+    """The episode of `scenario`, its object resolved here (a bad one is a ScenarioError).
+
+    `hold_still`: only hold the arm's posture (no perception, planner or monitor), which is also
+    what a scenario without an object does. `fixed_proposals` (a list of WorldGraspProposal)
+    replaces perception and the policy: the planner gets exactly these grasps, e.g. a
+    hand-placed one in a test or a demo."""
+    object_files = resolve_scenario_object(scenario)
+    if object_files is not None and not hold_still and not scenario.cameras and fixed_proposals is None:
+        raise ScenarioError("cameras: an episode with an object needs a camera (or fixed proposals)")
     builder = DiagramBuilder()
-    station = builder.AddSystem(MakeStation(scenario, meshcat=meshcat, object_model=object_model))
+    station = builder.AddSystem(MakeStation(scenario, meshcat=meshcat, object_files=object_files))
     plant = station.GetSubsystemByName("plant")
-    if object_model is None or (not scenario.cameras and fixed_proposals is None):
+    if object_files is None or hold_still:
         MakeHoldController(scenario, builder, station)
         diagram = builder.Build()
         diagram.set_name("episode")
@@ -153,14 +158,14 @@ def MakeEpisodeDiagram(
     else:
         proposals_port, scores_port = _AddPerception(builder, scenario, station, meshcat)
 
-    controller_plant = make_arm_controller_plant(scenario)
+    controller_plant = MakeArmControllerPlant(scenario.robot.base_pose)
     home = np.asarray(scenario.robot.initial_positions, float)
     planner = builder.AddSystem(
         GraspPlanner(
             controller_plant,
             home,
-            PlannerParams(actuation_duration=scenario.task.actuation_duration),
-            collision_checker=EnvironmentCollisionChecker(scenario, object_model),
+            scenario.planner,
+            collision_checker=EnvironmentCollisionChecker(scenario, object_files),
         )
     )
     planner.set_name("planner")
@@ -170,7 +175,7 @@ def MakeEpisodeDiagram(
     builder.Connect(station.GetOutputPort(f"{GRIPPER}.state"), planner.GetInputPort("gripper.state"))
     builder.Connect(planner.GetOutputPort("gripper_command"), station.GetInputPort(f"{GRIPPER}.command"))
 
-    osc = builder.AddSystem(OperationalSpaceController(controller_plant, home))
+    osc = builder.AddSystem(OperationalSpaceController(controller_plant, home, params=scenario.controller))
     osc.set_name("osc")
     builder.Connect(station.GetOutputPort(f"{PANDA}.state"), osc.GetInputPort("panda.state"))
     builder.Connect(planner.GetOutputPort("command"), osc.GetInputPort("command"))
@@ -181,9 +186,9 @@ def MakeEpisodeDiagram(
     monitor = builder.AddSystem(
         EpisodeMonitor(
             parts,
-            gripper_body_indices=_body_indices(plant, GRIPPER),
-            robot_body_indices=_body_indices(plant, GRIPPER) + _body_indices(plant, PANDA),
-            fixed_object_body_indices=[b for b in _body_indices(plant, OBJECT) if b not in movable],
+            gripper_body_indices=body_indices(plant, GRIPPER),
+            robot_body_indices=body_indices(plant, GRIPPER) + body_indices(plant, PANDA),
+            fixed_object_body_indices=[b for b in body_indices(plant, OBJECT) if b not in movable],
             target_part=scenario.object.target_part,
         )
     )

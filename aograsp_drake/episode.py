@@ -8,10 +8,12 @@ from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
+from aograsp_drake.plant_assembly import OBJECT, PANDA
 from aograsp_drake.robot_models import PANDA_FLANGE_LINK
-from aograsp_drake.scenario import Scenario, ScenarioError
+from aograsp_drake.scenario import Scenario
 from aograsp_drake.scoring import score_episode
-from aograsp_drake.station import OBJECT, PANDA, resolve_scenario_object
+from aograsp_drake.station import resolve_scenario_object
+from aograsp_drake.vocabulary import Outcome
 
 
 def run_episode(
@@ -23,13 +25,8 @@ def run_episode(
     """Simulates up to `scenario.simulation_duration` seconds (the planner ends the episode
     when it is done) and returns the summary fields. `fixed_proposals`: see MakeEpisodeDiagram."""
     start = time.perf_counter()
-    try:
-        object_model = resolve_scenario_object(scenario)
-    except (KeyError, ValueError, FileNotFoundError) as e:
-        raise ScenarioError(f"object: {e}") from None
-    diagram = MakeEpisodeDiagram(
-        scenario, meshcat=meshcat, object_model=object_model, fixed_proposals=fixed_proposals
-    )
+    object_files = resolve_scenario_object(scenario)
+    diagram = MakeEpisodeDiagram(scenario, meshcat=meshcat, fixed_proposals=fixed_proposals)
     simulator = Simulator(diagram)
     ApplySimulatorConfig(scenario.simulator_config, simulator)
     context = simulator.get_mutable_context()
@@ -58,15 +55,17 @@ def run_episode(
     p_WF_end = plant.CalcRelativeTransform(plant_context, plant.world_frame(), flange).translation()
     q_object_end = _object_positions(plant, plant_context)
     outcome = _score(diagram, context, scenario)
+    if outcome["outcome"] == Outcome.HOLD_ONLY:
+        # How still the arm held: the one figure a hold-only episode has.
+        outcome["flange_drift_mm"] = round(1000.0 * float(np.linalg.norm(p_WF_end - p_WF_start)), 4)
     return {
-        "object": object_model.name if object_model else "",
+        "object": object_files.name if object_files else "",
         "policy": scenario.policy.name,
         "sim_time": round(float(context.get_time()), 6),
         "wall_time": round(wall, 3),
         "build_time": round(build_time, 3),
         "realtime_factor": round(float(context.get_time()) / max(wall, 1e-9), 3),
         **outcome,
-        "flange_drift_mm": round(1000.0 * float(np.linalg.norm(p_WF_end - p_WF_start)), 4),
         "object_joint_displacement": [round(float(d), 6) for d in (q_object_end - q_object_start)],
     }
 
@@ -74,7 +73,7 @@ def run_episode(
 def _score(diagram, context, scenario: Scenario) -> dict:
     """The outcome fields; a diagram without a planner (no object) only holds still."""
     if not diagram.HasSubsystemNamed("planner"):
-        return {"outcome": "hold_only", "success": False}
+        return {"outcome": str(Outcome.HOLD_ONLY), "success": False}
     planner = diagram.GetSubsystemByName("planner")
     monitor = diagram.GetSubsystemByName("monitor")
     plan = planner.GetOutputPort("plan").Eval(planner.GetMyContextFromRoot(context))

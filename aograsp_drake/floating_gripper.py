@@ -17,7 +17,7 @@ Outcomes:
 - `error`: the trial raised (e.g. an FCL failure); the message says what.
 
 Speed is the point (the dataset generator runs this hundreds of thousands of times), so the
-design follows the measured recipe in ../shared/drake_notes.md:
+design follows a measured recipe (`benchmarks/datagen_speed.py` measures each step):
 - one Diagram per object state, built once; every trial resets the context
   (`SetTimeStateAndParametersFrom`) instead of rebuilding;
 - the gripper hangs from the world on a chain of 3 prismatic + 3 revolute joints driven by SAP
@@ -38,13 +38,10 @@ import dataclasses as dc
 import math
 import time
 import typing
-from pathlib import Path
 
 import numpy as np
-from pydrake.common.schema import Transform
 from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
-from pydrake.multibody.parsing import AddModel, ModelDirective, ModelDirectives, ProcessModelDirectives
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import (
     FixedOffsetFrame,
@@ -60,26 +57,20 @@ from pydrake.systems.primitives import TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
 from aograsp_drake import gripper_model
-from aograsp_drake.gripper_geometry import FLANGE_TO_TCP, MAX_OPENING, PAD_SIZE
+from aograsp_drake.grasping.handles import rotation_about_axis
+from aograsp_drake.gripper_geometry import FLANGE_TO_TCP, PAD_SIZE
 from aograsp_drake.gripper_geometry import MASS as GRIPPER_MASS
-from aograsp_drake.scenario import TaskConfig
-from aograsp_drake.station import (
+from aograsp_drake.plant_assembly import (
     GRIPPER,
     OBJECT,
-    ObjectModel,
-    configure_gripper,
-    make_parser,
-    object_directives,
+    AddPlantContents,
+    ConfigureGripper,
+    GripperMount,
+    PlantContents,
 )
+from aograsp_drake.scenario import GripperConfig, TaskConfig
 from aograsp_drake.systems.gripper_driver import desired_finger_travel
-
-SUCCESS = "success"
-COLLISION = "collision"
-MISSED = "missed"
-SLIPPED = "slipped"
-NOT_ACTUATED = "not_actuated"
-ERROR = "error"
-OUTCOMES = (SUCCESS, COLLISION, MISSED, SLIPPED, NOT_ACTUATED, ERROR)
+from aograsp_drake.vocabulary import Outcome
 
 # The chain that floats the gripper: translations along R's axes, then yaw-pitch-roll about
 # the TCP, so that X_RG(q) = [RollPitchYaw(roll, pitch, yaw), (x, y, z)] exactly.
@@ -161,7 +152,7 @@ class FloatingGripperConfig:
 class TrialResult:
     """What one grasp trial did."""
 
-    outcome: str  # one of OUTCOMES
+    outcome: str  # one of TRIAL_OUTCOMES
     success: bool
     part_link: str = ""  # the movable link the pads held ("" if none)
     joint_name: str = ""  # its joint ("" if none)
@@ -183,8 +174,7 @@ class _Part:
 class FloatingGripperLab:
     """One object state with a floating gripper, reusable for any number of trials.
 
-    `object_files`: anything with `model_path` and `metadata` (an `objects.ObjectFiles` from
-    `resolve_object`, or a `station.ObjectModel`). `joint_positions`: the object's state,
+    `object_files`: an `objects.ObjectFiles` (e.g. from `resolve_object`). `joint_positions`: the object's state,
     joint name -> q (unlisted joints closed). The object is welded at X_WO = identity.
     """
 
@@ -209,11 +199,14 @@ class FloatingGripperLab:
         )
         plant, scene_graph = AddMultibodyPlant(plant_config, builder)
         plant.set_name("plant")
-        obj = ObjectModel(getattr(object_files, "name", OBJECT), Path(object_files.model_path), self.metadata)
-        directives = object_directives(obj, Transform()) + [
-            ModelDirective(add_model=AddModel(file=gripper_model.PACKAGE_URI, name=GRIPPER))
-        ]
-        ProcessModelDirectives(ModelDirectives(directives=directives), plant, make_parser(plant))
+        contents = PlantContents(
+            robot_base_pose=None,
+            gripper=GripperMount.FREE,
+            floor=False,
+            object=object_files,
+            object_support=False,
+        )
+        AddPlantContents(plant, contents)
         self._object = plant.GetModelInstanceByName(OBJECT)
         self._gripper = plant.GetModelInstanceByName(GRIPPER)
         self._configure_fingers(plant)
@@ -305,7 +298,7 @@ class FloatingGripperLab:
         """The station's finger PD and effort limit (2 x grip force), damped to close at
         `close_speed`: the close target aims past the stroke, so the PD's free speed is
         Kp (target - q) / (Kd + joint damping); mid-stroke stands for the whole stroke."""
-        configure_gripper(plant, self.config.grip_force)
+        ConfigureGripper(plant, self.config.grip_force, GripperConfig.kp, GripperConfig.kd)
         actuator = plant.GetJointActuatorByName(gripper_model.FINGER_ACTUATOR, self._gripper)
         self._close_target = desired_finger_travel(0.0)
         self._finger_kp = actuator.get_controller_gains().p
@@ -383,7 +376,7 @@ class FloatingGripperLab:
         try:
             result = self._run_trial(_as_rigid_transform(X_OG), phases)
         except Exception as e:  # One bad trial (e.g. an FCL failure) must not end a batch.
-            result = TrialResult(ERROR, False, message=f"{type(e).__name__}: {e}")
+            result = TrialResult(Outcome.ERROR, False, message=f"{type(e).__name__}: {e}")
         result.sim_time = self._context.get_time()
         result.wall_time = time.perf_counter() - start
         result.phase_wall_times = phases
@@ -401,10 +394,12 @@ class FloatingGripperLab:
         free_stroke = None if colliding else self._free_stroke()
         phases["spawn"] = time.perf_counter() - tic
         if colliding:
-            return TrialResult(COLLISION, False, message="the open gripper penetrates the object at spawn")
+            return TrialResult(
+                Outcome.COLLISION, False, message="the open gripper penetrates the object at spawn"
+            )
         if free_stroke is None:
             return TrialResult(
-                MISSED, False, message="nothing lies between the fingers (found before simulating)"
+                Outcome.MISSED, False, message="nothing lies between the fingers (found before simulating)"
             )
 
         tic = time.perf_counter()
@@ -413,7 +408,7 @@ class FloatingGripperLab:
         if missed is not None:
             return missed
         if held is None and not self.config.pull_fixed_parts:
-            return TrialResult(NOT_ACTUATED, False, message="only fixed parts are held")
+            return TrialResult(Outcome.NOT_ACTUATED, False, message="only fixed parts are held")
         tic = time.perf_counter()
         try:
             return self._pull(held)
@@ -484,16 +479,19 @@ class FloatingGripperLab:
         while True:
             t += config.check_period
             self._simulator.AdvanceTo(t)
-            opening = MAX_OPENING - 2.0 * left.GetOnePosition(self._plant_context)
+            travel = left.GetOnePosition(self._plant_context)
+            opening = gripper_model.opening_from_travel(travel, travel)
             if opening < _EMPTY_OPENING:
-                return TrialResult(MISSED, False, message="the pads closed on nothing"), None
+                return TrialResult(Outcome.MISSED, False, message="the pads closed on nothing"), None
             stalled = abs(left.GetOneVelocity(self._plant_context)) < _FINGER_STALL_SPEED
             if (t >= _MIN_CLOSE_TIME and stalled) or t >= config.close_timeout:
                 break
         touched = self._touched_links()
         if not touched:
             return TrialResult(
-                MISSED, False, message=f"no pad touches the object (pads {opening * 1e3:.1f} mm apart)"
+                Outcome.MISSED,
+                False,
+                message=f"no pad touches the object (pads {opening * 1e3:.1f} mm apart)",
             ), None
         # The movable part most pads touch; ties go to the metadata's order.
         held = [part for link, part in self._parts.items() if link in touched]
@@ -544,18 +542,25 @@ class FloatingGripperLab:
                     and abs(moved) >= candidate.threshold
                     and (config.stop_at_success or last_check)
                 ):
-                    return TrialResult(SUCCESS, True, candidate.link, candidate.joint_name, moved)
+                    return TrialResult(Outcome.SUCCESS, True, candidate.link, candidate.joint_name, moved)
             if part is None:
                 if not touched:
                     return TrialResult(
-                        NOT_ACTUATED, False, message="only fixed parts were held; then contact was lost"
+                        Outcome.NOT_ACTUATED,
+                        False,
+                        message="only fixed parts were held; then contact was lost",
                     )
                 why = "only fixed parts were held"
             else:
                 displacement = self._joint_position(part) - q_start[part.link]
                 if part.link not in touched:
                     return TrialResult(
-                        SLIPPED, False, part.link, part.joint_name, displacement, message="contact lost"
+                        Outcome.SLIPPED,
+                        False,
+                        part.link,
+                        part.joint_name,
+                        displacement,
+                        message="contact lost",
                     )
                 if abs(displacement) >= part.threshold:
                     continue  # Passed the threshold; the pull goes on to test the hold.
@@ -570,8 +575,10 @@ class FloatingGripperLab:
     @staticmethod
     def _not_actuated(part: _Part | None, displacement: float, message: str) -> TrialResult:
         if part is None:
-            return TrialResult(NOT_ACTUATED, False, message=message)
-        return TrialResult(NOT_ACTUATED, False, part.link, part.joint_name, displacement, message=message)
+            return TrialResult(Outcome.NOT_ACTUATED, False, message=message)
+        return TrialResult(
+            Outcome.NOT_ACTUATED, False, part.link, part.joint_name, displacement, message=message
+        )
 
     def _pull_targets(self, part: _Part | None, X_WG0: RigidTransform, t0: float):
         """(times, X_WG targets) of the pull, starting at the gripper's current pose X_WG0.
@@ -604,7 +611,7 @@ class FloatingGripperLab:
         radius = max(np.linalg.norm(p_AG - axis_W * (axis_W @ p_AG)), _MIN_ARC_RADIUS)
         targets = []
         for s in distances:
-            R = RotationMatrix(_axis_angle(axis_W, min(s / radius, remaining)))
+            R = RotationMatrix(rotation_about_axis(axis_W, min(s / radius, remaining)))
             targets.append(RigidTransform(R @ X_WG0.rotation(), p_WA + R @ p_AG))
         return times, targets
 
@@ -635,53 +642,8 @@ def _as_rigid_transform(X) -> RigidTransform:
     return RigidTransform(RotationMatrix(R), X[:3, 3])
 
 
-def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
-    """Rotation matrix of `angle` about the unit vector `axis` (Rodrigues)."""
-    k = np.asarray(axis, float) / np.linalg.norm(axis)
-    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * K + (1.0 - math.cos(angle)) * K @ K
-
-
-def handle_grasp(handle: dict, X_OP: RigidTransform | None = None) -> RigidTransform:
-    """The grasp X_OG on a metadata handle: TCP at its centre, approach z_G = -normal, fingers
-    closing across the grip (y_G = normal x grasp_axis).
-
-    `X_OP` moves the handle with its part (`joint_motion` of an opened joint); default closed.
-    """
-    normal = np.asarray(handle["normal"], float)
-    y_G = np.cross(normal, np.asarray(handle["grasp_axis"], float))
-    z_G = -normal / np.linalg.norm(normal)
-    y_G /= np.linalg.norm(y_G)
-    R_OG = RotationMatrix(np.column_stack([np.cross(y_G, z_G), y_G, z_G]))
-    X_OG = RigidTransform(R_OG, np.asarray(handle["center"], float))
-    return X_OG if X_OP is None else X_OP @ X_OG
-
-
-def joint_motion(joint: dict, q: float) -> RigidTransform:
-    """The rigid motion (in O) of the part on a metadata joint moved from closed to q.
-
-    For a part whose parent is the base; applied on the left of a closed-state pose in O.
-    """
-    axis = np.asarray(joint["axis"], float)
-    axis = axis / np.linalg.norm(axis)
-    if joint["type"] == "prismatic":
-        return RigidTransform(axis * q)
-    origin = np.asarray(joint["origin"], float)
-    R = RotationMatrix(_axis_angle(axis, q))
-    return RigidTransform(R, origin - R @ origin)
-
-
 __all__ = [
     "FloatingGripperConfig",
     "FloatingGripperLab",
     "TrialResult",
-    "handle_grasp",
-    "joint_motion",
-    "OUTCOMES",
-    "SUCCESS",
-    "COLLISION",
-    "MISSED",
-    "SLIPPED",
-    "NOT_ACTUATED",
-    "ERROR",
 ]

@@ -15,6 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
+from aograsp_drake.vocabulary import POLICIES, Policy
+
 NETWORK_POINTS = 4096
 
 
@@ -107,7 +109,7 @@ def main(argv=None) -> int:
     )
     parser.add_argument("cloud", type=Path, help=".ply or .npy camera-frame cloud")
     parser.add_argument("--checkpoint", help="point-score checkpoint (default: the shipped weights)")
-    parser.add_argument("--policy", default="aograsp", choices=["aograsp", "rigid", "random"])
+    parser.add_argument("--policy", default=Policy.AOGRASP, choices=POLICIES)
     parser.add_argument("--top-k", type=int, default=10)
     parser.add_argument("--out", type=Path, required=True, help="output .npz")
     parser.add_argument("--png", type=Path, help="also draw the heatmap here")

@@ -13,6 +13,7 @@ import time
 from pathlib import Path
 
 from aograsp_drake.scenario import ScenarioError, load_scenario
+from aograsp_drake.vocabulary import POLICIES
 
 
 def _parse_args(argv):
@@ -31,7 +32,7 @@ def _parse_args(argv):
         help="override a scenario field, e.g. --set random_seed=3 --set object.name=drawer (repeatable)",
     )
     parser.add_argument("--duration", type=float, help="override simulation_duration (s)")
-    parser.add_argument("--policy", choices=["aograsp", "rigid", "random"], help="override policy.name")
+    parser.add_argument("--policy", choices=POLICIES, help="override policy.name")
     parser.add_argument(
         "--checkpoint", help="override policy.checkpoint (an AO-Grasp point-score checkpoint)"
     )

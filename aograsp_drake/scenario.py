@@ -22,8 +22,13 @@ from pydrake.systems.analysis import SimulatorConfig
 from pydrake.systems.sensors import CameraConfig
 from pydrake.visualization import VisualizationConfig
 
+from aograsp_drake.grasping.proposals import ProposalParams
+from aograsp_drake.gripper_geometry import GRIP_FORCE_RANGE, MAX_OPENING
 from aograsp_drake.perception.noise import DepthNoiseConfig
 from aograsp_drake.robot_models import PANDA_TUCKED_POSITIONS
+from aograsp_drake.systems.grasp_planner import PlannerParams
+from aograsp_drake.systems.operational_space_controller import OscParams
+from aograsp_drake.vocabulary import POLICIES, Policy
 
 
 class ScenarioError(ValueError):
@@ -57,13 +62,24 @@ class RobotConfig:
         default_factory=lambda: make_transform([0.95, 0.0, 0.0], rpy_deg=[0.0, 0.0, 180.0])
     )
     initial_positions: list[float] = dc.field(default_factory=lambda: list(PANDA_TUCKED_POSITIONS))
-    # Squeeze force of the closed gripper on a grasped part (N); the 2F-85 allows 20-235 N.
-    grip_force: float = 60.0
-    # Distance between the pads at the start (m); 0.085 = fully open.
-    initial_gripper_opening: float = 0.085
     # Joint PD gains of the hold-still controller (per joint, scaled by the mass matrix).
     hold_kp: float = 400.0
     hold_kd: float = 40.0
+
+
+@dc.dataclass
+class GripperConfig:
+    """The Robotiq 2F-85's finger drive."""
+
+    # Squeeze force of the closed gripper on a grasped part (N); the 2F-85 allows 20-235 N.
+    grip_force: float = 60.0
+    # Distance between the pads at the start (m); 0.085 = fully open.
+    initial_opening: float = MAX_OPENING
+    # Finger PD gains. With the driver's overtravel, kp saturates the effort limit once a part
+    # stops the pads, and kp / kd sets the free closing speed: 3000 * 0.2 / 5000 = 0.12 m/s
+    # (the 2F-85: 0.02-0.15 m/s).
+    kp: float = 3000.0
+    kd: float = 5000.0
 
 
 @dc.dataclass
@@ -99,16 +115,14 @@ class PerceptionConfig:
 class PolicyConfig:
     """Which grasp-point scorer picks the grasp."""
 
-    name: str = "aograsp"  # aograsp | rigid | random
+    name: str = Policy.AOGRASP.value  # aograsp | rigid | random
     checkpoint: str = ""  # aograsp: a point-score checkpoint; empty = the shipped weights.
-    top_k: int = 10
 
 
 @dc.dataclass
 class TaskConfig:
-    """How the episode is run and scored."""
+    """How the episode is scored (how long it pulls is `planner.actuation_duration`)."""
 
-    actuation_duration: float = 3.0  # s of compliant pulling, as in the paper.
     revolute_success_deg: float = 10.0
     prismatic_success_m: float = 0.05
 
@@ -157,10 +171,17 @@ class Scenario:
     )
     plant_config: MultibodyPlantConfig = dc.field(default_factory=_default_plant_config)
     robot: RobotConfig = dc.field(default_factory=RobotConfig)
+    gripper: GripperConfig = dc.field(default_factory=GripperConfig)
     object: ObjectConfig = dc.field(default_factory=ObjectConfig)
     cameras: dict[str, CameraConfig] = dc.field(default_factory=_default_cameras)
     perception: PerceptionConfig = dc.field(default_factory=PerceptionConfig)
     policy: PolicyConfig = dc.field(default_factory=PolicyConfig)
+    # Per-point scores -> ranked grasps (aograsp_drake/grasping/proposals.py).
+    proposals: ProposalParams = dc.field(default_factory=ProposalParams)
+    # The grasp planner's state machine (systems/grasp_planner.py).
+    planner: PlannerParams = dc.field(default_factory=PlannerParams)
+    # The operational-space controller (systems/operational_space_controller.py).
+    controller: OscParams = dc.field(default_factory=OscParams)
     task: TaskConfig = dc.field(default_factory=TaskConfig)
     visualization: VisualizationConfig = dc.field(default_factory=_default_visualization)
 
@@ -343,14 +364,17 @@ def _check_values(scenario: Scenario, filename: Path) -> None:
         problems.append(
             f"robot.initial_positions: the Panda has 7 joints, got {len(scenario.robot.initial_positions)} values"
         )
-    if not 0.0 <= scenario.robot.initial_gripper_opening <= 0.085:
-        problems.append("robot.initial_gripper_opening: must be within [0, 0.085] m")
-    if not 5.0 <= scenario.robot.grip_force <= 235.0:
-        problems.append(f"robot.grip_force: must be within [5, 235] N, got {scenario.robot.grip_force}")
+    if not 0.0 <= scenario.gripper.initial_opening <= MAX_OPENING:
+        problems.append(f"gripper.initial_opening: must be within [0, {MAX_OPENING}] m")
+    low, high = GRIP_FORCE_RANGE
+    if not low <= scenario.gripper.grip_force <= high:
+        problems.append(
+            f"gripper.grip_force: must be within [{low:g}, {high:g}] N, got {scenario.gripper.grip_force}"
+        )
     if scenario.perception.num_points < 1:
         problems.append(f"perception.num_points: must be positive, got {scenario.perception.num_points}")
-    if scenario.policy.name not in ("aograsp", "rigid", "random"):
-        problems.append(f"policy.name: unknown policy {scenario.policy.name!r} (aograsp, rigid, random)")
+    if scenario.policy.name not in POLICIES:
+        problems.append(f"policy.name: unknown policy {scenario.policy.name!r} ({', '.join(POLICIES)})")
     for name in ("model_file", "metadata_file"):
         value = getattr(scenario.object, name)
         if value and not Path(value).is_file():

@@ -10,7 +10,7 @@ not_actuated (held, or only a fixed part held, but the joint did not move enough
 
 import math
 
-OUTCOMES = ("success", "no_points", "no_feasible_grasp", "missed", "slipped", "not_actuated", "incomplete")
+from aograsp_drake.vocabulary import Outcome
 
 
 def joint_moved_enough(
@@ -41,15 +41,15 @@ def score_episode(
     if plan_reason:
         outcome = plan_reason
     elif not record.actuation_started:
-        outcome = "incomplete"
+        outcome = Outcome.INCOMPLETE
     elif not record.target_part or joint_type is None:
-        outcome = "not_actuated"
+        outcome = Outcome.NOT_ACTUATED
     elif not fields["contact_kept"]:
-        outcome = "slipped"
+        outcome = Outcome.SLIPPED
     elif not joint_moved_enough(
         joint_type, record.max_target_displacement, task.revolute_success_deg, task.prismatic_success_m
     ):
-        outcome = "not_actuated"
+        outcome = Outcome.NOT_ACTUATED
     else:
-        outcome = "success"
-    return {"outcome": outcome, "success": outcome == "success", **fields}
+        outcome = Outcome.SUCCESS
+    return {"outcome": str(outcome), "success": outcome == Outcome.SUCCESS, **fields}

@@ -25,8 +25,10 @@ import trimesh
 from pydrake.geometry import Mesh, Role
 from pydrake.math import RigidTransform, RotationMatrix
 
-from aograsp_drake.floating_gripper import COLLISION, OUTCOMES, FloatingGripperLab, handle_grasp, joint_motion
+from aograsp_drake.floating_gripper import FloatingGripperLab
+from aograsp_drake.grasping.handles import handle_grasp, joint_motion, rotation_about_axis
 from aograsp_drake.objects import resolve_object
+from aograsp_drake.vocabulary import TRIAL_OUTCOMES, Outcome
 
 # Shares of the grasp mix: approach along the inward normal, pinch across the surface (closing
 # axis along the normal, as on a panel's edge), near a handle.
@@ -65,12 +67,6 @@ def _frame_from_approach(z_G: np.ndarray, roll: float) -> RotationMatrix:
     return RotationMatrix(np.column_stack([x_G, np.cross(z_G, x_G), z_G]))
 
 
-def _rotation_about(axis: np.ndarray, angle: float) -> np.ndarray:
-    k = axis / np.linalg.norm(axis)
-    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
-
-
 def sample_grasps(lab: FloatingGripperLab, count: int, rng: np.random.Generator, open_motions: dict) -> list:
     """`count` grasps X_OG: mostly on the surface, some near handles (see the module doc)."""
     surface = object_surface_W(lab)
@@ -91,11 +87,11 @@ def sample_grasps(lab: FloatingGripperLab, count: int, rng: np.random.Generator,
             # Fingers closing along the normal, approach in the surface's plane, TCP 1 cm in.
             R_aligned = _frame_from_approach(-n, 0.0)
             R = R_aligned @ RotationMatrix.MakeYRotation(np.pi / 2) @ RotationMatrix.MakeZRotation(np.pi / 2)
-            R = RotationMatrix(_rotation_about(n, rng.uniform(0, 2 * np.pi))) @ R
+            R = RotationMatrix(rotation_about_axis(n, rng.uniform(0, 2 * np.pi))) @ R
             grasps.append(RigidTransform(R, p - 0.01 * n).GetAsMatrix4())
     for _ in range(count - num_normal - num_pinch):
         part, handle = handles[rng.integers(len(handles))]
-        X_OG = handle_grasp(handle, open_motions.get(part["joint"]))
+        X_OG = RigidTransform(handle_grasp(handle, open_motions.get(part["joint"])))
         along = X_OG.rotation().col(0) * rng.uniform(-0.5, 0.5) * handle["length"]
         jitter = RigidTransform(RotationMatrix.MakeZRotation(rng.normal(0, 0.5)), rng.normal(0, 0.01, 3))
         grasps.append(
@@ -149,7 +145,7 @@ def run_worker(args: tuple) -> dict:
 def is_reject(record) -> bool:
     """Trials decided before any simulation: spawn collision or nothing between the fingers."""
     outcome, _, sim_time, _, _ = record
-    return outcome == COLLISION or sim_time == 0.0
+    return outcome == Outcome.COLLISION or sim_time == 0.0
 
 
 def main() -> None:
@@ -179,7 +175,7 @@ def main() -> None:
         + f" on {os.cpu_count()} CPUs"
     )
     print("\n| outcome | trials |\n|---|---|")
-    for outcome in OUTCOMES:
+    for outcome in TRIAL_OUTCOMES:
         print(f"| {outcome} | {counts.get(outcome, 0)} |")
     # Wall time is what a run gets; CPU time of this process shows the cost on a busy machine.
     print("\n| measure | per wall s | per CPU s |\n|---|---|---|")

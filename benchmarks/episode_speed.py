@@ -15,14 +15,15 @@ import numpy as np
 from pydrake.systems.analysis import Simulator
 
 from aograsp_drake.episode import run_episode
+from aograsp_drake.plant_assembly import GRIPPER, PANDA
 from aograsp_drake.scenario import load_scenario
-from aograsp_drake.station import GRIPPER, PANDA, MakeStation, resolve_scenario_object
+from aograsp_drake.station import MakeStation
 
 
 def bare_station_wall(scenario_path: str, duration: float) -> float:
     bare = load_scenario(scenario_path)
     bare.cameras = {}
-    station = MakeStation(bare, object_model=resolve_scenario_object(bare))
+    station = MakeStation(bare)
     context = station.CreateDefaultContext()
     station.GetInputPort(f"{PANDA}.torque").FixValue(context, np.zeros(7))
     station.GetInputPort(f"{GRIPPER}.command").FixValue(context, [0.085])

@@ -14,8 +14,9 @@ import numpy as np
 from pydrake.systems.analysis import Simulator
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
+from aograsp_drake.plant_assembly import GRIPPER, PANDA
 from aograsp_drake.scenario import Scenario
-from aograsp_drake.station import GRIPPER, PANDA, MakeStation
+from aograsp_drake.station import MakeStation
 
 
 def _timed_advance(simulator: Simulator, duration: float) -> float:

@@ -33,8 +33,10 @@ from pydrake.solvers import Solve
 from pydrake.systems.framework import BasicVector, EventStatus, LeafSystem
 
 from aograsp_drake.gripper_geometry import MAX_OPENING
+from aograsp_drake.gripper_model import opening_from_travel
 from aograsp_drake.robot_models import PANDA_HOME_POSITIONS
 from aograsp_drake.systems.operational_space_controller import TaskSpaceCommand
+from aograsp_drake.vocabulary import Outcome
 
 _logger = logging.getLogger(__name__)
 
@@ -222,11 +224,11 @@ class GraspPlanner(LeafSystem):
             go(Phase.CLOSE)
         elif plan.phase == Phase.CLOSE and elapsed >= p.close_min_time:
             gripper = self._gripper_state.Eval(context)
-            opening = MAX_OPENING - gripper[0] - gripper[1]
+            opening = opening_from_travel(gripper[0], gripper[1])
             stalled = abs(gripper[2]) < p.stall_speed
             if stalled or elapsed >= p.close_timeout:
                 if opening < p.missed_opening:
-                    plan.reason = "missed"
+                    plan.reason = Outcome.MISSED
                     go(Phase.DONE)
                 else:
                     plan.actuation_start = t
@@ -246,7 +248,7 @@ class GraspPlanner(LeafSystem):
         proposals = self._proposals.Eval(context)
         plan.q_start = np.array(q)
         if len(scores) == 0:
-            plan.reason = "no_points"
+            plan.reason = Outcome.NO_POINTS
             return
         for index, proposal in enumerate(proposals):
             result = self.plan_grasp(proposal, q)
@@ -263,7 +265,7 @@ class GraspPlanner(LeafSystem):
             if plan.skipped:
                 _logger.info("planner: skipped %d proposals (%s)", len(plan.skipped), plan.skipped)
             return
-        plan.reason = "no_feasible_grasp"
+        plan.reason = Outcome.NO_FEASIBLE_GRASP
 
     # ---- outputs -------------------------------------------------------------------------
 

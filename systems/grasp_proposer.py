@@ -24,7 +24,7 @@ from pydrake.math import RigidTransform
 from pydrake.perception import BaseField, Fields, PointCloud
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
-from aograsp_drake.grasping import PointScorer, propose_grasps
+from aograsp_drake.grasping import PointScorer, ProposalParams, propose_grasps
 
 _logger = logging.getLogger(__name__)
 
@@ -48,10 +48,17 @@ class ProposalResult:
 
 
 class GraspProposer(LeafSystem):
-    def __init__(self, scorer: PointScorer, top_k: int = 10, seed: int = 0, meshcat: Meshcat | None = None):
+    def __init__(
+        self,
+        scorer: PointScorer,
+        params: ProposalParams | None = None,
+        seed: int = 0,
+        meshcat: Meshcat | None = None,
+    ):
+        """`params`: how scores become ranked grasps (defaults: `ProposalParams()`)."""
         LeafSystem.__init__(self)
         self._scorer = scorer
-        self._top_k = int(top_k)
+        self._params = params or ProposalParams()
         self._seed = int(seed)
         self._meshcat = meshcat
         self._cloud = self.DeclareAbstractInputPort(
@@ -85,7 +92,7 @@ class GraspProposer(LeafSystem):
             return
         normals_C = cloud.normals().T.astype(np.float64)
         scores = np.asarray(self._scorer.score_points(points_C, normals_C, np.random.default_rng(self._seed)))
-        proposals_C = propose_grasps(points_C, normals_C, scores, top_k=self._top_k)
+        proposals_C = propose_grasps(points_C, normals_C, scores, **self._params.as_kwargs())
         proposals = [
             WorldGraspProposal(
                 X_WG=X_WC @ RigidTransform(proposal.X_CG),

@@ -46,15 +46,21 @@ class TaskSpaceCommand:
 
 
 @dc.dataclass
-class OscGains:
+class OscParams:
+    """The controller's gains and rate (the scenario's `controller:`)."""
+
     damping_ratio: float = 1.0
     # Damping floors (N m s/rad, N s/m) for axes whose stiffness is zero or tiny.
-    min_damping_G: tuple = (1.0, 1.0, 1.0, 15.0, 15.0, 15.0)
+    min_damping_G: list[float] = dc.field(default_factory=lambda: [1.0, 1.0, 1.0, 15.0, 15.0, 15.0])
     posture_kp: float = 20.0
     posture_kd: float = 4.0
     singularity_damping: float = 1e-4
     joint_limit_margin: float = 0.1  # rad
     joint_limit_stiffness: float = 50.0  # N m / rad inside the margin
+    # > 0: torques are computed at this period (s) and held in between (a zero-order hold, as a
+    # real torque loop does; 500 Hz halves the Python cost of 1 kHz without changing the tests'
+    # results); 0 computes them at every evaluation.
+    control_period: float = 0.002
 
 
 def pose_error_G(X_WG: RigidTransform, X_WD: RigidTransform) -> np.ndarray:
@@ -65,26 +71,24 @@ def pose_error_G(X_WG: RigidTransform, X_WD: RigidTransform) -> np.ndarray:
 
 
 class OperationalSpaceController(LeafSystem):
-    """Input `panda.state` (14) and `command` (TaskSpaceCommand); output `torque` (7)."""
+    """Inputs `panda.state` (14: q, v) and `command` (TaskSpaceCommand); outputs `torque` (7,
+    N m, held between updates when `params.control_period` > 0) and `X_WG` (RigidTransform: the
+    TCP pose the controller sees, for planners and tests)."""
 
     def __init__(
         self,
         controller_plant: MultibodyPlant,
         default_posture: np.ndarray,
         tcp_frame_name: str = "tcp",
-        gains: OscGains = OscGains(),
+        params: OscParams = OscParams(),
         torque_limits: np.ndarray = np.asarray(PANDA_TORQUE_LIMITS),
-        control_period: float = 0.002,
     ):
-        """`control_period` > 0: torques are computed at that rate and held in between (a
-        zero-order hold, as a real torque loop does; 500 Hz halves the Python cost of 1 kHz
-        without changing the tests' results); 0 computes them at every evaluation."""
         LeafSystem.__init__(self)
         self._plant = controller_plant
         self._plant_context = controller_plant.CreateDefaultContext()
         self._tcp = controller_plant.GetFrameByName(tcp_frame_name)
         self._world = controller_plant.world_frame()
-        self._gains = gains
+        self._gains = params
         self._default_posture = np.asarray(default_posture, float)
         self._torque_limits = np.asarray(torque_limits, float)
         self._q_lower = controller_plant.GetPositionLowerLimits()
@@ -92,9 +96,9 @@ class OperationalSpaceController(LeafSystem):
         nq = controller_plant.num_positions()
         self._state = self.DeclareVectorInputPort("panda.state", 2 * nq)
         self._command = self.DeclareAbstractInputPort("command", AbstractValue.Make(TaskSpaceCommand()))
-        if control_period > 0:
+        if params.control_period > 0:
             self._torque_state = self.DeclareDiscreteState(nq)
-            self.DeclarePeriodicDiscreteUpdateEvent(control_period, 0.0, self._update_torque)
+            self.DeclarePeriodicDiscreteUpdateEvent(params.control_period, 0.0, self._update_torque)
             self.DeclareStateOutputPort("torque", self._torque_state)
         else:
             self.DeclareVectorOutputPort("torque", nq, self._calc_torque)

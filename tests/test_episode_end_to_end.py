@@ -9,7 +9,7 @@ import pytest
 from pydrake.math import RigidTransform, RotationMatrix
 
 from aograsp_drake.episode import run_episode
-from aograsp_drake.floating_gripper import handle_grasp
+from aograsp_drake.grasping.handles import handle_grasp
 from aograsp_drake.objects import resolve_object
 from aograsp_drake.scenario import Scenario, make_transform
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
@@ -33,7 +33,7 @@ def _proposal(scenario: Scenario, X_OG: RigidTransform) -> WorldGraspProposal:
 
 def _handle_grasp(object_name: str) -> RigidTransform:
     (part,) = [p for p in resolve_object(object_name).metadata["parts"] if p["handles"]][:1]
-    return handle_grasp(part["handles"][0])
+    return RigidTransform(handle_grasp(part["handles"][0]))
 
 
 @pytest.mark.parametrize("object_name", ["cabinet_cylindrical_hinge_left", "drawer"])

@@ -6,8 +6,8 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
 
+from aograsp_drake.plant_assembly import MakeArmControllerPlant
 from aograsp_drake.scenario import Scenario
-from aograsp_drake.station import make_arm_controller_plant
 from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase, min_jerk
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
 
@@ -16,7 +16,7 @@ from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
 def planner():
     scenario = Scenario()
     return GraspPlanner(
-        make_arm_controller_plant(scenario), np.asarray(scenario.robot.initial_positions)
+        MakeArmControllerPlant(scenario.robot.base_pose), np.asarray(scenario.robot.initial_positions)
     ), scenario
 
 

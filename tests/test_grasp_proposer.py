@@ -5,7 +5,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.perception import BaseField, Fields, PointCloud
 
-from aograsp_drake.grasping import make_point_scorer
+from aograsp_drake.grasping import ProposalParams, make_point_scorer
 from aograsp_drake.grasping.synthetic import door_with_bar_handle
 from aograsp_drake.systems.grasp_proposer import GraspProposer
 
@@ -34,7 +34,7 @@ def test_proposals_are_in_world_and_ranked():
     synthetic = door_with_bar_handle(np.random.default_rng(0), n_points=1024)
     points_C, normals_C = synthetic.points_C, synthetic.normals_C
     X_WC = RigidTransform(RollPitchYaw(0.3, -0.2, 1.0), [0.5, -0.2, 1.1])
-    system = GraspProposer(make_point_scorer("random"), top_k=5, seed=3)
+    system = GraspProposer(make_point_scorer("random"), ProposalParams(top_k=5), seed=3)
     scores, proposals = _evaluate(system, _cloud(points_C, normals_C), X_WC)
     assert len(scores) == len(points_C)
     assert 1 <= len(proposals) <= 5

@@ -9,9 +9,10 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
+from aograsp_drake.plant_assembly import GRIPPER, PANDA, MakeArmControllerPlant
 from aograsp_drake.robot_models import PANDA_HOME_POSITIONS, PANDA_TORQUE_LIMITS
 from aograsp_drake.scenario import Scenario
-from aograsp_drake.station import GRIPPER, PANDA, MakeStation, make_arm_controller_plant
+from aograsp_drake.station import MakeStation
 from aograsp_drake.systems.operational_space_controller import OperationalSpaceController, TaskSpaceCommand
 
 
@@ -26,7 +27,7 @@ def arm():
     station = builder.AddSystem(MakeStation(scenario))
     osc = builder.AddSystem(
         OperationalSpaceController(
-            make_arm_controller_plant(scenario), np.asarray(scenario.robot.initial_positions)
+            MakeArmControllerPlant(scenario.robot.base_pose), np.asarray(scenario.robot.initial_positions)
         )
     )
     builder.Connect(station.GetOutputPort(f"{PANDA}.state"), osc.GetInputPort("panda.state"))

@@ -27,7 +27,7 @@ def _write(tmp_path: Path, text: str) -> Path:
     "text, expected",
     [
         ("robot:\n  grip_forc: 3\n", "robot.grip_forc: unknown field"),
-        ("robot:\n  grip_force: strong\n", "robot.grip_force: expected float, got 'strong'"),
+        ("gripper:\n  grip_force: strong\n", "gripper.grip_force: expected float, got 'strong'"),
         ("random_seed: 1.5\n", "random_seed: expected int, got 1.5"),
         ("cameras:\n  camera0:\n    width: ten\n", "cameras.camera0.width: expected int"),
         ("cameras:\n  camera0:\n    bogus: 1\n", "cameras.camera0.bogus: unknown field"),
@@ -56,8 +56,8 @@ def test_overrides_are_typed(tmp_path):
     assert scenario.random_seed == 3
     assert scenario.object.name == "drawer"
     assert scenario.cameras["camera0"].width == 320
-    with pytest.raises(ScenarioError, match="robot.grip_force: expected float"):
-        load_scenario(path, ["robot.grip_force=abc"])
+    with pytest.raises(ScenarioError, match="gripper.grip_force: expected float"):
+        load_scenario(path, ["gripper.grip_force=abc"])
     with pytest.raises(ScenarioError, match="unknown field 'nope'"):
         load_scenario(path, ["robot.nope=1"])
     with pytest.raises(ScenarioError, match="expected KEY=VALUE"):

@@ -17,8 +17,10 @@ from pydrake.systems.framework import DiagramBuilder
 
 from aograsp_drake import gripper_model
 from aograsp_drake.diagram import MakeEpisodeDiagram
-from aograsp_drake.scenario import Scenario, look_at_transform, make_transform
-from aograsp_drake.station import GRIPPER, PANDA, MakeStation, ObjectModel, configure_gripper, make_parser
+from aograsp_drake.objects import ObjectFiles
+from aograsp_drake.plant_assembly import GRIPPER, PANDA, ConfigureGripper, MakeParser
+from aograsp_drake.scenario import GripperConfig, Scenario, look_at_transform, make_transform
+from aograsp_drake.station import MakeStation
 from aograsp_drake.systems.gripper_driver import GripperDriver
 
 BOX_SDF = """<?xml version="1.0"?>
@@ -103,14 +105,14 @@ def _gripper_and_box_diagram(grip_force: float, box_width: float):
             ]
         ),
         plant,
-        make_parser(plant),
+        MakeParser(plant),
     )
     properties = ProximityProperties()
     AddContactMaterial(point_stiffness=1e7, friction=CoulombFriction(0.8, 0.6), properties=properties)
     # TCP is 0.155 below the base when pointing down.
     X_WBox = RigidTransform([0.0, 0.0, 0.5 - gripper_model.gg.FLANGE_TO_TCP])
     plant.RegisterCollisionGeometry(plant.world_body(), X_WBox, Box(0.03, box_width, 0.03), "box", properties)
-    configure_gripper(plant, grip_force)
+    ConfigureGripper(plant, grip_force, GripperConfig.kp, GripperConfig.kd)
     plant.Finalize()
     driver = builder.AddSystem(GripperDriver())
     builder.Connect(
@@ -143,10 +145,10 @@ def test_gripper_closes_on_40mm_box_and_squeezes_with_grip_force(grip_force):
     assert squeeze == pytest.approx(grip_force, rel=0.1)
 
 
-def _box_object(tmp_path, size) -> ObjectModel:
+def _box_object(tmp_path, size) -> ObjectFiles:
     path = tmp_path / "box.sdf"
     path.write_text(BOX_SDF.format(sx=size[0], sy=size[1], sz=size[2]))
-    return ObjectModel("test_box", path, {})
+    return ObjectFiles("test_box", path, tmp_path / "unused.json", {})
 
 
 def test_depth_and_label_images_of_a_known_box(tmp_path):
@@ -156,7 +158,7 @@ def test_depth_and_label_images_of_a_known_box(tmp_path):
     scenario.robot.base_pose = make_transform([0.0, 2.0, 0.0])  # out of the camera's view
     camera = scenario.cameras["camera0"]
     camera.X_PB = look_at_transform(eye=[1.2, 0.0, 0.6], target=[0.0, 0.0, 0.6])
-    station = MakeStation(scenario, object_model=_box_object(tmp_path, (0.4, 0.4, 0.4)))
+    station = MakeStation(scenario, object_files=_box_object(tmp_path, (0.4, 0.4, 0.4)))
     context = station.CreateDefaultContext()
     depth = station.GetOutputPort("camera0.depth_image").Eval(context).data[:, :, 0]
     label = station.GetOutputPort("camera0.label_image").Eval(context).data[:, :, 0]

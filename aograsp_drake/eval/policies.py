@@ -13,11 +13,7 @@ import dataclasses as dc
 import hashlib
 from pathlib import Path
 
-from aograsp_drake.grasping.baselines import POLICIES
-
-# Sim protocol only: the dataset's own pseudo-ground-truth heatmap as the point scores, i.e.
-# a perfect point predictor with our orientations -- the ceiling of the pipeline.
-ORACLE = "oracle"
+from aograsp_drake.vocabulary import ORACLE, POLICIES, Policy
 
 
 class PolicyError(ValueError):
@@ -76,8 +72,8 @@ def parse_policies(
     if unknown:
         raise PolicyError(f"--policies: unknown {', '.join(unknown)}; choose from {', '.join(known)}")
     checkpoints = list(checkpoints or [])
-    if checkpoints and "aograsp" not in names:
-        names.insert(0, "aograsp")
+    if checkpoints and Policy.AOGRASP not in names:
+        names.insert(0, Policy.AOGRASP.value)
     specs = []
     for name in dict.fromkeys(names):  # in order, once each
         if name != "aograsp":

@@ -7,7 +7,6 @@
 """
 
 from aograsp_drake.grasping.baselines import (
-    POLICIES,
     PointScorer,
     RandomPointScorer,
     RigidGraspScorer,
@@ -24,6 +23,7 @@ from aograsp_drake.grasping.orientations import (
 from aograsp_drake.grasping.proposals import (
     RANKING,
     GraspProposal,
+    ProposalParams,
     grasp_poses_in_world,
     propose_grasps,
 )
@@ -33,12 +33,12 @@ __all__ = [
     "GraspProposal",
     "OrientationParams",
     "PointScorer",
+    "ProposalParams",
     "RandomPointScorer",
     "RigidGraspScorer",
     "available_point_scorers",
     "compute_grasp_orientations",
     "grasp_poses_in_world",
-    "POLICIES",
     "RANKING",
     "make_point_scorer",
     "make_policy_scorer",

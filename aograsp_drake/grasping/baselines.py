@@ -21,6 +21,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from aograsp_drake.grasping.orientations import OrientationParams, compute_grasp_orientations
+from aograsp_drake.vocabulary import Policy
 
 
 @runtime_checkable
@@ -113,7 +114,6 @@ def make_point_scorer(name: str, **kwargs) -> PointScorer:
     return factory(**kwargs)
 
 
-POLICIES = ("aograsp", "rigid", "random")
 # `rigid` runs the geometric search on this many random points and propagates it to the rest
 # by nearest neighbour: a quarter of the orientation searches of a 4096-point cloud.
 RIGID_EVALUATED_POINTS = 1024
@@ -123,12 +123,12 @@ def make_policy_scorer(name: str, checkpoint: str | None = None) -> PointScorer:
     """The scorer a policy name stands for, configured as the runner, the evaluation and the
     predict CLI all use it. `aograsp` loads `checkpoint` (None: the shipped weights) and raises
     `learning.checkpoint.CheckpointError` (a ValueError) for a missing or incompatible file."""
-    if name == "aograsp":
+    if name == Policy.AOGRASP:
         from aograsp_drake.learning.scorer import AOGraspNetworkScorer
 
         return AOGraspNetworkScorer.from_checkpoint(checkpoint or None)
     if checkpoint:
         raise ValueError(f"policy {name!r} takes no checkpoint")
-    if name == "rigid":
-        return make_point_scorer("rigid", max_evaluated_points=RIGID_EVALUATED_POINTS)
+    if name == Policy.RIGID:
+        return make_point_scorer(Policy.RIGID, max_evaluated_points=RIGID_EVALUATED_POINTS)
     return make_point_scorer(name)

@@ -17,9 +17,7 @@ Each proposal carries the direction of motion for actuation as in the paper: the
 normal at the grasp point pointing away from the object (toward the camera), expressed in G.
 """
 
-from __future__ import annotations
-
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 
 import numpy as np
 
@@ -34,6 +32,21 @@ RANKINGS = (RANKING, "score")
 # Wider than a handle's protrusion (2-4 cm), so the mean normal around a point on the handle
 # is dominated by the door or drawer front behind it.
 PART_NORMAL_RADIUS = 0.05
+
+
+@dataclass
+class ProposalParams:
+    """How `propose_grasps` turns scores into ranked grasps (the scenario's `proposals:`)."""
+
+    top_k: int = 10  # how many proposals (the planner tries them in order)
+    nms_radius: float = 0.03  # m between proposals' TCP positions
+    candidate_pool: int = 200  # how many of the highest-scoring points get an orientation
+    min_quality: float = 0.0  # drop candidates of lower geometric quality (0 keeps all)
+    ranking: str = RANKING  # "score_x_quality" or "score"
+    part_normal_radius: float = PART_NORMAL_RADIUS  # m, see propose_grasps
+
+    def as_kwargs(self) -> dict:
+        return asdict(self)
 
 
 @dataclass
@@ -121,13 +134,13 @@ def propose_grasps(
     points_C: np.ndarray,
     normals_C: np.ndarray,
     scores: np.ndarray,
-    top_k: int = 10,
-    nms_radius: float = 0.03,
-    candidate_pool: int = 200,
+    top_k: int = ProposalParams.top_k,
+    nms_radius: float = ProposalParams.nms_radius,
+    candidate_pool: int = ProposalParams.candidate_pool,
     orientation_params: OrientationParams | None = None,
-    min_quality: float = 0.0,
-    ranking: str = RANKING,
-    part_normal_radius: float = PART_NORMAL_RADIUS,
+    min_quality: float = ProposalParams.min_quality,
+    ranking: str = ProposalParams.ranking,
+    part_normal_radius: float = ProposalParams.part_normal_radius,
 ) -> list[GraspProposal]:
     """Up to top_k grasp proposals, best first (`ranking`: highest score x quality, then score;
     or "score": highest score, then quality).

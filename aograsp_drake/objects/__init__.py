@@ -4,11 +4,11 @@ Pure Python (trimesh, manifold3d, numpy): generating objects never imports pydra
 See README.md in this folder for the metadata schema and conventions.
 """
 
+from aograsp_drake.objects.files import ObjectFiles
 from aograsp_drake.objects.library import (
     CABINET_HANDLES,
     CATEGORIES,
     HINGES,
-    ObjectFiles,
     list_named_objects,
     make_named_object,
     make_object,

@@ -19,9 +19,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import shutil
-import uuid
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -31,6 +28,7 @@ import trimesh
 
 from aograsp_drake import paths
 from aograsp_drake.objects import geometry as geo
+from aograsp_drake.objects.files import ObjectFiles, write_directory_atomically
 from aograsp_drake.objects.params import GENERATOR_VERSION
 
 EXTERNAL_VERSION = "1"
@@ -263,21 +261,6 @@ def _importable(module) -> bool:
 # ----------------------------------------------------------------------------------------
 # Loaders
 # ----------------------------------------------------------------------------------------
-def _atomic_directory(final: Path, write):
-    """Runs write(tmp_dir) and renames tmp_dir to `final` (first writer wins)."""
-    if final.exists() and any(final.iterdir()):
-        return
-    tmp = final.parent / f".{final.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
-    tmp.mkdir(parents=True)
-    write(tmp)
-    try:
-        if final.exists() and not any(final.iterdir()):
-            final.rmdir()
-        os.rename(tmp, final)
-    except OSError:
-        shutil.rmtree(tmp, ignore_errors=True)
-
-
 def _hash_files(paths_) -> str:
     digest = hashlib.sha256()
     for path in sorted(paths_):
@@ -288,8 +271,6 @@ def _hash_files(paths_) -> str:
 
 def load_model(model_path, metadata_path=None, name=None):
     """ObjectFiles for a user's URDF/SDF; metadata from `metadata_path` or derived (URDF)."""
-    from aograsp_drake.objects.library import ObjectFiles
-
     model_path = Path(model_path).resolve()
     name = name or model_path.stem
     if metadata_path is None and model_path.with_suffix(".json").exists():
@@ -311,7 +292,7 @@ def load_model(model_path, metadata_path=None, name=None):
         meta = derive_metadata(name, links, joints, model_path.parent)
         (directory / "metadata.json").write_text(json.dumps(meta, indent=1) + "\n")
 
-    _atomic_directory(final, write)
+    write_directory_atomically(final, write, done=(final / "metadata.json").exists)
     metadata_path = final / "metadata.json"
     return ObjectFiles(name, model_path, metadata_path, json.loads(metadata_path.read_text()))
 
@@ -334,8 +315,6 @@ def _semantics(folder: Path) -> dict:
 
 def load_partnet_mobility(folder, name=None, yaw_deg=0.0, decomposition="auto", density=DEFAULT_DENSITY):
     """ObjectFiles for a PartNet-Mobility-style folder (see the module docstring)."""
-    from aograsp_drake.objects.library import ObjectFiles
-
     folder = Path(folder).resolve()
     urdf = folder / "mobility.urdf"
     name = name or f"partnet_{folder.name}"
@@ -346,7 +325,7 @@ def load_partnet_mobility(folder, name=None, yaw_deg=0.0, decomposition="auto", 
     def write(directory):
         _write_partnet(folder, urdf, name, directory, yaw_deg, decomposition, density)
 
-    _atomic_directory(final, write)
+    write_directory_atomically(final, write, done=(final / "metadata.json").exists)
     metadata_path = final / "metadata.json"
     return ObjectFiles(name, final / "model.urdf", metadata_path, json.loads(metadata_path.read_text()))
 

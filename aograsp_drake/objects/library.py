@@ -4,13 +4,10 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
-import uuid
-from dataclasses import dataclass
-from pathlib import Path
 
 from aograsp_drake import paths
-from aograsp_drake.objects import categories
+from aograsp_drake.objects import categories, external
+from aograsp_drake.objects.files import ObjectFiles, write_directory_atomically
 from aograsp_drake.objects.params import GENERATOR_VERSION, Params, rng_for
 from aograsp_drake.objects.spec import ObjectSpec
 from aograsp_drake.objects.writer import METADATA_FILE, MODEL_FILE, object_files, write_files
@@ -211,14 +208,6 @@ def make_named_object(name: str) -> ObjectSpec:
 # ----------------------------------------------------------------------------------------
 # Files
 # ----------------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class ObjectFiles:
-    name: str
-    model_path: Path  # SDFormat (or URDF for brought-in objects)
-    metadata_path: Path
-    metadata: dict
-
-
 def spec_for(name: str) -> ObjectSpec:
     """The spec behind a real-world name or "<Category>:<seed>"."""
     if ":" in name:
@@ -241,26 +230,16 @@ def resolve_object(name: str) -> ObjectFiles:
     concurrent processes never see half-written files.
     """
     if os.path.exists(name):  # Bring your own: a URDF/SDF file or a PartNet-Mobility folder.
-        from aograsp_drake.objects import external
-
         if os.path.isdir(name):
             return external.load_partnet_mobility(name)
         return external.load_model(name)
     root = paths.cache_dir("objects", GENERATOR_VERSION)
     final = root / cache_name(name)
-    if not (final / METADATA_FILE).exists():
-        files = object_files(spec_for(name))
-        tmp = root / f".{cache_name(name)}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
-        write_files(files, tmp)
-        try:
-            if final.exists() and not any(final.iterdir()):
-                final.rmdir()  # An empty directory (e.g. made by cache_dir) is not a result.
-            os.rename(tmp, final)
-        except OSError:
-            # Another process finished first; its files are byte-identical to ours.
-            shutil.rmtree(tmp, ignore_errors=True)
-            if not (final / METADATA_FILE).exists():
-                raise
+    write_directory_atomically(
+        final,
+        lambda directory: write_files(object_files(spec_for(name)), directory),
+        done=(final / METADATA_FILE).exists,
+    )
     metadata_path = final / METADATA_FILE
     return ObjectFiles(
         name=name,

@@ -1,0 +1,58 @@
+"""The project's names, spelled once: episode and trial outcomes, and policy names.
+
+String enums, so a record's `outcome` compares equal to (and serialises as) its plain name.
+No pydrake here.
+"""
+
+import enum
+
+
+class Outcome(enum.StrEnum):
+    """How an arm episode or a floating-gripper trial ended."""
+
+    SUCCESS = "success"
+    # The arm episode's reasons (scoring.py).
+    NO_POINTS = "no_points"  # the segmentation gave no cloud
+    NO_FEASIBLE_GRASP = "no_feasible_grasp"  # no proposal has a collision-free IK solution
+    MISSED = "missed"  # the gripper closed on nothing
+    SLIPPED = "slipped"  # contact with the part was lost during the actuation
+    NOT_ACTUATED = "not_actuated"  # held, but the joint did not move enough
+    INCOMPLETE = "incomplete"  # the episode ended before the actuation started
+    HOLD_ONLY = "hold_only"  # an episode without a planner: the arm only held its posture
+    # The floating-gripper protocol's own (floating_gripper.py).
+    COLLISION = "collision"  # the open gripper penetrates the object at spawn
+    ERROR = "error"  # the trial raised; its message says what
+
+
+# The outcomes each protocol can give, in report order.
+EPISODE_OUTCOMES = (
+    Outcome.SUCCESS,
+    Outcome.NO_POINTS,
+    Outcome.NO_FEASIBLE_GRASP,
+    Outcome.MISSED,
+    Outcome.SLIPPED,
+    Outcome.NOT_ACTUATED,
+    Outcome.INCOMPLETE,
+)
+TRIAL_OUTCOMES = (
+    Outcome.SUCCESS,
+    Outcome.COLLISION,
+    Outcome.MISSED,
+    Outcome.SLIPPED,
+    Outcome.NOT_ACTUATED,
+    Outcome.ERROR,
+)
+
+
+class Policy(enum.StrEnum):
+    """The grasp-point scorers an episode can run (`policy.name` of a scenario)."""
+
+    AOGRASP = "aograsp"  # the PointNet++ point predictor
+    RIGID = "rigid"  # geometric grasp quality only
+    RANDOM = "random"
+
+
+POLICIES = tuple(Policy)
+# The sim protocol only: the dataset's own pseudo-ground-truth heatmap as the point scores, i.e.
+# a perfect point predictor with our orientations -- the ceiling of the pipeline.
+ORACLE = "oracle"
