@@ -114,7 +114,7 @@ def _AddPerception(builder: DiagramBuilder, scenario: Scenario, station, meshcat
             meshcat=meshcat,
         )
     )
-    proposer.set_name("aograsp")
+    proposer.set_name("grasp_proposer")
     builder.Connect(extractor.GetOutputPort("point_cloud_C"), proposer.GetInputPort("point_cloud_C"))
     builder.Connect(extractor.GetOutputPort("X_WC"), proposer.GetInputPort("X_WC"))
     return proposer.GetOutputPort("grasp_proposals"), proposer.GetOutputPort("scores")

@@ -55,7 +55,7 @@ def main(argv=None) -> int:
     if args.duration is not None:
         scenario.simulation_duration = args.duration
 
-    from aograsp_drake.episode import run_episode  # pydrake start-up only after the YAML checks.
+    from aograsp_drake.episode import run_episode  # the simulator's modules only for a valid scenario
 
     meshcat = None
     if args.meshcat or args.html:

@@ -44,6 +44,13 @@ TRIAL_OUTCOMES = (
 )
 
 
+class SkipReason(enum.StrEnum):
+    """Why the planner passed over a grasp proposal (`PlanState.skipped`)."""
+
+    UNREACHABLE = "unreachable"  # no IK solution for the pre-grasp or the grasp pose
+    COLLISION = "collision"  # the arm or the open gripper meets the known scene
+
+
 class Policy(enum.StrEnum):
     """The grasp-point scorers an episode can run (`policy.name` of a scenario)."""
 

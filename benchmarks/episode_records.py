@@ -7,13 +7,16 @@
 Runs 6 scenes of `scenarios/realworld` and 6 of `scenarios/procedural_val` (every closed/open
 pair of categories represented) with both the `aograsp` and the `rigid` policy, and writes one
 JSON line per episode: the episode summary without its timing fields. `--compare` prints the
-episodes whose records differ and exits 1 if any do.
+episodes whose records differ and exits 1 if any do; `--ignore FIELD` leaves out a field that a
+change removed or renamed on purpose.
 """
 
 import argparse
 import json
 import sys
 from pathlib import Path
+
+from aograsp_drake.vocabulary import Policy
 
 REPO = Path(__file__).resolve().parents[1]
 SCENES = [
@@ -30,7 +33,7 @@ SCENES = [
     "procedural_val/closed_trashcan_3",
     "procedural_val/open_microwave_1",
 ]
-POLICY_NAMES = ("aograsp", "rigid")
+POLICY_NAMES = (Policy.AOGRASP, Policy.RIGID)
 # Fields that measure the machine, not the episode.
 TIMING_FIELDS = {"wall_time", "build_time", "realtime_factor"}
 
@@ -50,10 +53,12 @@ def record_episodes(out: Path) -> None:
                 print(f"{scene:40s} {policy:8s} {summary['outcome']}", flush=True)
 
 
-def compare(before: Path, after: Path) -> int:
+def compare(before: Path, after: Path, ignore: tuple[str, ...] = ()) -> int:
     def load(path):
         rows = [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
-        return {(row["scene"], row["policy"]): row for row in rows}
+        return {
+            (row["scene"], row["policy"]): {k: v for k, v in row.items() if k not in ignore} for row in rows
+        }
 
     old, new = load(before), load(after)
     differing = 0
@@ -75,9 +80,10 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, help="write the records here (JSON lines)")
     parser.add_argument("--compare", nargs=2, type=Path, metavar=("BEFORE", "AFTER"))
+    parser.add_argument("--ignore", action="append", default=[], metavar="FIELD", help="with --compare")
     args = parser.parse_args(argv)
     if args.compare:
-        return compare(*args.compare)
+        return compare(*args.compare, ignore=tuple(args.ignore))
     if not args.out:
         parser.error("give --out or --compare")
     record_episodes(args.out)

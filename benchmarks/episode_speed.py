@@ -18,6 +18,7 @@ from aograsp_drake.episode import run_episode
 from aograsp_drake.plant_assembly import GRIPPER, PANDA
 from aograsp_drake.scenario import load_scenario
 from aograsp_drake.station import MakeStation
+from aograsp_drake.vocabulary import Policy
 
 
 def bare_station_wall(scenario_path: str, duration: float) -> float:
@@ -37,7 +38,7 @@ def bare_station_wall(scenario_path: str, duration: float) -> float:
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="scenarios/default.yaml")
-    parser.add_argument("--policy", default="rigid")
+    parser.add_argument("--policy", default=Policy.RIGID.value)
     parser.add_argument("--json", help="also write the numbers here")
     args = parser.parse_args()
     scenario_path = args.scenario

@@ -36,7 +36,7 @@ from aograsp_drake.gripper_geometry import MAX_OPENING
 from aograsp_drake.gripper_model import opening_from_travel
 from aograsp_drake.robot_models import PANDA_HOME_POSITIONS
 from aograsp_drake.systems.operational_space_controller import TaskSpaceCommand
-from aograsp_drake.vocabulary import Outcome
+from aograsp_drake.vocabulary import Outcome, SkipReason
 
 _logger = logging.getLogger(__name__)
 
@@ -53,6 +53,8 @@ class Phase(enum.IntEnum):
 
 @dc.dataclass
 class PlannerParams:
+    """The state machine's timing, geometry and pull (the scenario's `planner:`); s, m, rad/s."""
+
     update_period: float = 0.01
     perceive_time: float = 0.05  # s after start: let the arm settle before the snapshot.
     pregrasp_standoff: float = 0.12  # m back along the approach axis.
@@ -63,7 +65,7 @@ class PlannerParams:
     close_timeout: float = 1.5
     stall_speed: float = 0.002  # m/s of finger travel: closed on something (or nothing).
     missed_opening: float = 0.003  # m between the pads after closing: nothing was grasped.
-    actuation_duration: float = 3.0
+    actuation_duration: float = 3.0  # s of compliant pulling, as in the paper.
     pull_speed: float = 0.1  # m/s along the direction of motion.
     pull_damping: float = 400.0  # N s/m along it: the pull force is this times the speed deficit.
     compliant_damping: float = 10.0  # N s/m on the other translational axes.
@@ -85,8 +87,8 @@ class PlanState:
     q_pregrasp: np.ndarray | None = None
     q_grasp: np.ndarray | None = None
     move_time: float = 0.0
-    skipped: list = dc.field(default_factory=list)  # (index, reason) of proposals not taken
-    reason: str = ""  # why the plan ended early: no_points, no_feasible_grasp, missed
+    skipped: list = dc.field(default_factory=list)  # (index, SkipReason) of proposals not taken
+    reason: str = ""  # why the plan ended early: an Outcome (no_points, no_feasible_grasp, missed)
     actuation_start: float = -1.0
     actuation_end: float = -1.0
 
@@ -140,6 +142,9 @@ class GraspPlanner(LeafSystem):
             prerequisites_of_calc=plan_ticket,
         )
 
+    def params(self) -> PlannerParams:
+        return self._params
+
     # ---- kinematics on the controller plant ----------------------------------------------
 
     def _fk(self, q: np.ndarray) -> RigidTransform:
@@ -182,7 +187,7 @@ class GraspPlanner(LeafSystem):
         (the same parallel-jaw grasp) is tried too. Returns the plan or why it is infeasible."""
         standoff = RigidTransform([0.0, 0.0, -self._params.pregrasp_standoff])
         flip = RigidTransform(RotationMatrix.MakeZRotation(np.pi))
-        reason = "unreachable"
+        reason = SkipReason.UNREACHABLE
         for X_WG, direction_G in (
             (proposal.X_WG, proposal.direction_of_motion_G),
             (proposal.X_WG @ flip, flip.rotation().inverse() @ proposal.direction_of_motion_G),
@@ -197,7 +202,7 @@ class GraspPlanner(LeafSystem):
             if checker is not None and (
                 checker.in_collision(q_pregrasp) or checker.path_in_collision(q_pregrasp, q_grasp)
             ):
-                reason = "collision"
+                reason = SkipReason.COLLISION
                 continue
             return X_WG, np.asarray(direction_G, float), q_pregrasp, q_grasp
         return reason

@@ -83,6 +83,9 @@ class GraspProposer(LeafSystem):
             prerequisites_of_calc=ticket,
         )
 
+    def params(self) -> ProposalParams:
+        return self._params
+
     def _calc_result(self, context, value) -> None:
         cloud: PointCloud = self._cloud.Eval(context)
         X_WC: RigidTransform = self._X_WC.Eval(context)

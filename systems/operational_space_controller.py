@@ -88,7 +88,7 @@ class OperationalSpaceController(LeafSystem):
         self._plant_context = controller_plant.CreateDefaultContext()
         self._tcp = controller_plant.GetFrameByName(tcp_frame_name)
         self._world = controller_plant.world_frame()
-        self._gains = params
+        self._params = params
         self._default_posture = np.asarray(default_posture, float)
         self._torque_limits = np.asarray(torque_limits, float)
         self._q_lower = controller_plant.GetPositionLowerLimits()
@@ -104,6 +104,9 @@ class OperationalSpaceController(LeafSystem):
             self.DeclareVectorOutputPort("torque", nq, self._calc_torque)
         # The TCP pose the controller sees (for planners and tests); cheap to expose.
         self.DeclareAbstractOutputPort("X_WG", lambda: AbstractValue.Make(RigidTransform()), self._calc_X_WG)
+
+    def params(self) -> OscParams:
+        return self._params
 
     def _set_state(self, context) -> tuple[np.ndarray, np.ndarray]:
         x = self._state.Eval(context)
@@ -127,7 +130,7 @@ class OperationalSpaceController(LeafSystem):
 
     def compute_torque(self, q: np.ndarray, v: np.ndarray, command: TaskSpaceCommand) -> np.ndarray:
         """The control law of the module docstring; the plant context must hold (q, v)."""
-        plant, ctx, g = self._plant, self._plant_context, self._gains
+        plant, ctx, g = self._plant, self._plant_context, self._params
         M = plant.CalcMassMatrix(ctx)
         J_W = plant.CalcJacobianSpatialVelocity(
             ctx, JacobianWrtVariable.kV, self._tcp, np.zeros(3), self._world, self._world
@@ -172,7 +175,7 @@ class OperationalSpaceController(LeafSystem):
         return np.clip(tau, -self._torque_limits, self._torque_limits)
 
     def _joint_limit_torque(self, q: np.ndarray) -> np.ndarray:
-        margin = self._gains.joint_limit_margin
+        margin = self._params.joint_limit_margin
         below = np.maximum(self._q_lower + margin - q, 0.0)
         above = np.maximum(q - (self._q_upper - margin), 0.0)
-        return self._gains.joint_limit_stiffness * (below - above)
+        return self._params.joint_limit_stiffness * (below - above)

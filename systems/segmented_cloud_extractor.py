@@ -62,6 +62,8 @@ class SegmentedCloudExtractor(LeafSystem):
     Output ports:
         point_cloud_C: PointCloud (xyzs + normals), depth-camera frame C.
         point_cloud_W: PointCloud (xyzs + normals), world frame W.
+        X_WC: AbstractValue[RigidTransform], the depth camera's optical frame C in
+            world (X_WB X_BC): what consumers of point_cloud_C need.
         warning: AbstractValue[str], "" when the cloud is fine, else why it is
             empty (also logged once per distinct message).
     Each output has `num_points` points, or 0 when the target has fewer than

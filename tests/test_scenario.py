@@ -5,6 +5,7 @@ from pathlib import Path
 import pytest
 from conftest import REPO_ROOT, run_cli
 
+from aograsp_drake.gripper_model import FINGER_ACTUATOR
 from aograsp_drake.scenario import Scenario, ScenarioError, dump_scenario, load_scenario
 
 SCENARIO_FILES = sorted((REPO_ROOT / "scenarios").rglob("*.yaml"))
@@ -99,17 +100,57 @@ BUILD_FILES = sorted((REPO_ROOT / "scenarios").glob("*.yaml")) + sorted(
 
 
 @pytest.mark.parametrize("path", BUILD_FILES, ids=lambda p: str(p.relative_to(REPO_ROOT)))
-def test_scenario_builds(path):
-    """Hand-written scenarios and the first scene of each suite cell build into a diagram."""
+def test_scenario_builds_its_whole_episode(path):
+    """Hand-written scenarios and the first scene of each suite cell build into the episode
+    they describe: with an object, perception, the policy, the planner, the controller and the
+    monitor; without one, the hold controller alone."""
     from aograsp_drake.diagram import MakeEpisodeDiagram
 
-    diagram = MakeEpisodeDiagram(load_scenario(path))
-    context = diagram.CreateDefaultContext()
-    assert diagram.HasSubsystemNamed("station")
-    assert (
-        context.num_continuous_states() + context.num_discrete_state_groups() + context.num_abstract_states()
-        > 0
-    )
+    scenario = load_scenario(path)
+    diagram = MakeEpisodeDiagram(scenario)
+    diagram.CreateDefaultContext()
+    episode_systems = ("segmented_cloud_extractor", "grasp_proposer", "planner", "osc", "monitor")
+    if scenario.object.name or scenario.object.model_file:
+        assert all(diagram.HasSubsystemNamed(name) for name in episode_systems)
+        assert not diagram.HasSubsystemNamed("hold_controller")
+    else:
+        assert diagram.HasSubsystemNamed("hold_controller")
+        assert not any(diagram.HasSubsystemNamed(name) for name in episode_systems)
+
+
+def test_hold_still_is_an_explicit_option():
+    from aograsp_drake.diagram import MakeEpisodeDiagram
+
+    diagram = MakeEpisodeDiagram(Scenario(), hold_still=True)
+    assert diagram.HasSubsystemNamed("hold_controller") and not diagram.HasSubsystemNamed("planner")
+
+
+def test_planner_controller_and_proposal_settings_reach_their_systems(tmp_path):
+    from aograsp_drake.diagram import MakeEpisodeDiagram
+
+    overrides = [
+        "planner.pregrasp_standoff=0.15",
+        "planner.actuation_duration=2.5",
+        "controller.posture_kp=12.0",
+        "controller.min_damping_G=[2, 2, 2, 20, 20, 20]",
+        "proposals.top_k=4",
+        "proposals.ranking=score",
+        "gripper.grip_force=80",
+        "policy.name=rigid",
+    ]
+    scenario = load_scenario(_write(tmp_path, "random_seed: 1\n"), overrides)
+    diagram = MakeEpisodeDiagram(scenario)
+    planner, osc, proposer = (diagram.GetSubsystemByName(n) for n in ("planner", "osc", "grasp_proposer"))
+    assert planner.params().pregrasp_standoff == 0.15 and planner.params().actuation_duration == 2.5
+    assert osc.params().posture_kp == 12.0 and osc.params().min_damping_G == [2, 2, 2, 20, 20, 20]
+    assert proposer.params().top_k == 4 and proposer.params().ranking == "score"
+    plant = diagram.GetSubsystemByName("station").GetSubsystemByName("plant")
+    actuator = plant.GetJointActuatorByName(FINGER_ACTUATOR)
+    assert actuator.effort_limit() == 2 * 80.0
+    with pytest.raises(
+        ScenarioError, match="planner.pregrasp_standof: unknown field|unknown field 'pregrasp_standof'"
+    ):
+        load_scenario(_write(tmp_path, "random_seed: 1\n"), ["planner.pregrasp_standof=0.1"])
 
 
 def test_bring_your_own_model_paths_are_relative_to_the_scenario(tmp_path):

@@ -20,6 +20,7 @@ from pathlib import Path
 from aograsp_drake.atomic_io import atomic_write_bytes
 from aograsp_drake.eval.realworld import SUITE_DIR
 from aograsp_drake.parallel import BACKENDS
+from aograsp_drake.vocabulary import Policy
 
 QUICK_SIM = dict(states_per_category=1, clouds_per_state=2)
 QUICK_REALWORLD_SCENES_PER_CELL = 1
@@ -115,9 +116,11 @@ def main(argv=None) -> int:
             return 2
         print(f"wrote {path}")
         return 0
-    default_policies = {"sim": "aograsp,rigid,random", "realworld": "aograsp,rigid", "points": "aograsp"}[
-        args.protocol
-    ]
+    default_policies = {
+        "sim": (Policy.AOGRASP, Policy.RIGID, Policy.RANDOM),
+        "realworld": (Policy.AOGRASP, Policy.RIGID),
+        "points": (Policy.AOGRASP,),
+    }[args.protocol]
     try:
         specs = parse_policies(
             args.policies or default_policies, args.checkpoint, allow_oracle=args.protocol == "sim"

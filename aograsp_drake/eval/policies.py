@@ -54,8 +54,8 @@ def _checkpoint_label(path: Path) -> str:
     from aograsp_drake.learning.scorer import SHIPPED_CHECKPOINT
 
     if SHIPPED_CHECKPOINT.is_file() and path.resolve() == SHIPPED_CHECKPOINT.resolve():
-        return "aograsp"
-    return "aograsp:" + (path.parent.name if path.stem in ("best", "last") else path.stem)
+        return Policy.AOGRASP.value
+    return f"{Policy.AOGRASP}:" + (path.parent.name if path.stem in ("best", "last") else path.stem)
 
 
 def parse_policies(
@@ -76,7 +76,7 @@ def parse_policies(
         names.insert(0, Policy.AOGRASP.value)
     specs = []
     for name in dict.fromkeys(names):  # in order, once each
-        if name != "aograsp":
+        if name != Policy.AOGRASP:
             specs.append(PolicySpec(name, name))
             continue
         if not checkpoints:
@@ -84,7 +84,7 @@ def parse_policies(
                 shipped = resolve_checkpoint(None)
             except ValueError as e:
                 raise PolicyError(" ".join(str(e).split())) from None
-            specs.append(PolicySpec(name, "aograsp", str(shipped), _file_sha256(shipped)))
+            specs.append(PolicySpec(name, name, str(shipped), _file_sha256(shipped)))
             continue
         for path in checkpoints:
             file = _checkpoint_file(path)
@@ -102,7 +102,7 @@ def check_checkpoints_load(specs: list[PolicySpec]) -> None:
     from aograsp_drake.learning.checkpoint import load_pointscore_checkpoint
 
     for spec in specs:
-        if spec.name == "aograsp":
+        if spec.name == Policy.AOGRASP:
             try:
                 load_pointscore_checkpoint(spec.checkpoint, map_location="cpu")
             except ValueError as e:  # CheckpointError

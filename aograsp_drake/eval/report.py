@@ -14,6 +14,7 @@ from pathlib import Path
 
 from aograsp_drake.atomic_io import atomic_write_bytes
 from aograsp_drake.eval.stats import rate_cell, wilson_interval
+from aograsp_drake.vocabulary import Outcome, Policy
 
 # The paper's top-1 success rates (%), `../shared/aograsp_paper.md`. CGN is the rigid-object
 # grasp planner our `rigid` policy stands in for.
@@ -116,8 +117,8 @@ def _rate_rows(counts: dict, policies: list[str], columns) -> list[list[str]]:
 def _ratio_lines(counts: dict, policies: list[str], columns) -> list[str]:
     """aograsp-vs-rigid success ratios, the paper's way of comparing policies."""
     lines = []
-    for p in [p for p in policies if p.startswith("aograsp")]:
-        for baseline in ("rigid", "random"):
+    for p in [p for p in policies if p.startswith(Policy.AOGRASP)]:
+        for baseline in (Policy.RIGID, Policy.RANDOM):
             if baseline not in policies:
                 continue
             parts = []
@@ -133,7 +134,7 @@ def _ratio_lines(counts: dict, policies: list[str], columns) -> list[str]:
 
 
 def _failure_table(records: list[dict], policies: list[str]) -> str:
-    outcomes = sorted({r["outcome"] for r in records}, key=lambda o: (o != "success", o))
+    outcomes = sorted({r["outcome"] for r in records}, key=lambda o: (o != Outcome.SUCCESS, o))
     counts = collections.Counter((r["policy"], r["outcome"]) for r in records)
     totals = collections.Counter(r["policy"] for r in records)
     rows = [

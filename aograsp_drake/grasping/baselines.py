@@ -43,7 +43,7 @@ class RigidGraspScorer:
     evaluated point; None evaluates all points exactly.
     """
 
-    name = "rigid"
+    name = Policy.RIGID.value
 
     def __init__(
         self, orientation_params: OrientationParams | None = None, max_evaluated_points: int | None = None
@@ -76,7 +76,7 @@ class RigidGraspScorer:
 class RandomPointScorer:
     """Uniform random scores in [0, 1): the grasp point is a random point of the cloud."""
 
-    name = "random"
+    name = Policy.RANDOM.value
 
     def score_points(
         self, points_C: np.ndarray, normals_C: np.ndarray, rng: np.random.Generator | None = None
