@@ -4,16 +4,17 @@ Spawn the fully open gripper at a grasp pose X_OG; if it penetrates the object t
 (`collision`); otherwise close it with the grip force; then drag it along the ground-truth
 optimal actuation direction of the part it holds (the arc about a revolute joint's axis, or a
 prismatic joint's +q axis) and score: `success` if that part's joint moved beyond the
-threshold while a pad still touches the part.
+threshold toward open (+q) while a pad still touches the part.
 
 Outcomes:
 - `collision`: the open gripper penetrates the object at spawn (decided without simulating);
 - `missed`: the fingers close on nothing, or end touching nothing (nothing between the fingers
   is also decided without simulating, see `_free_stroke`);
 - `slipped`: the pads lost the held movable part during the pull;
-- `not_actuated`: held, but the joint did not move enough (or the gripper fell far behind its
+- `closed_instead`: held, but the part moved the threshold toward closed;
+- `not_actuated`: held, but the joint did not open enough (or the gripper fell far behind its
   target while the part stayed put), or only fixed parts were held;
-- `success`: the held part's joint moved beyond the threshold with a pad still on the part;
+- `success`: the held part's joint opened beyond the threshold with a pad still on the part;
 - `error`: the trial raised (e.g. an FCL failure); the message says what.
 
 Speed is the point (the dataset generator runs this hundreds of thousands of times), so the
@@ -530,6 +531,7 @@ class FloatingGripperLab:
         t_end = t0 + config.pull_duration
         t = t0
         displacement = 0.0
+        closed_by = 0.0  # the furthest the held part moved toward closed
         while t < t_end - 1e-9:
             t = min(t + config.check_period, t_end)
             self._simulator.AdvanceTo(t)
@@ -539,7 +541,7 @@ class FloatingGripperLab:
                 moved = self._joint_position(candidate) - q_start[candidate.link]
                 if (
                     candidate.link in touched
-                    and abs(moved) >= candidate.threshold
+                    and moved >= candidate.threshold
                     and (config.stop_at_success or last_check)
                 ):
                     return TrialResult(Outcome.SUCCESS, True, candidate.link, candidate.joint_name, moved)
@@ -562,23 +564,28 @@ class FloatingGripperLab:
                         displacement,
                         message="contact lost",
                     )
-                if abs(displacement) >= part.threshold:
+                closed_by = max(closed_by, -displacement)
+                if displacement >= part.threshold:
                     continue  # Passed the threshold; the pull goes on to test the hold.
                 why = "the part does not follow"
             p_WG = self._tcp_frame.CalcPoseInWorld(self._plant_context).translation()
             p_WG_target = np.array([np.interp(t, times, p_WG_targets[:, i]) for i in range(3)])
             lag = np.linalg.norm(p_WG_target - p_WG)
             if lag > config.stall_tracking_error:
-                return self._not_actuated(part, displacement, f"{why} (lag {lag * 100:.1f} cm)")
-        return self._not_actuated(part, displacement, "held, but the joint moved too little")
+                return self._not_opened(part, displacement, closed_by, f"{why} (lag {lag * 100:.1f} cm)")
+        return self._not_opened(part, displacement, closed_by, "held, but the joint opened too little")
 
     @staticmethod
-    def _not_actuated(part: _Part | None, displacement: float, message: str) -> TrialResult:
+    def _not_opened(part: _Part | None, displacement: float, closed_by: float, message: str) -> TrialResult:
+        """`not_actuated`, or `closed_instead` when the held part moved the threshold toward
+        closed (the pull follows the opening direction, but a grasp can still push it shut)."""
         if part is None:
             return TrialResult(Outcome.NOT_ACTUATED, False, message=message)
-        return TrialResult(
-            Outcome.NOT_ACTUATED, False, part.link, part.joint_name, displacement, message=message
-        )
+        if closed_by >= part.threshold:
+            outcome, message = Outcome.CLOSED_INSTEAD, f"the part closed by {closed_by:.3g}"
+        else:
+            outcome = Outcome.NOT_ACTUATED
+        return TrialResult(outcome, False, part.link, part.joint_name, displacement, message=message)
 
     def _pull_targets(self, part: _Part | None, X_WG0: RigidTransform, t0: float):
         """(times, X_WG targets) of the pull, starting at the gripper's current pose X_WG0.

@@ -17,11 +17,14 @@ class Outcome(enum.StrEnum):
     MISSED = "missed"  # the gripper closed on nothing
     SLIPPED = "slipped"  # contact with the part was lost during the actuation
     NOT_ACTUATED = "not_actuated"  # held, but the joint did not move enough
+    CLOSED_INSTEAD = "closed_instead"  # held, and the part moved toward closed, not open
     INCOMPLETE = "incomplete"  # the episode ended before the actuation started
     HOLD_ONLY = "hold_only"  # an episode without a planner: the arm only held its posture
     # The floating-gripper protocol's own (floating_gripper.py).
     COLLISION = "collision"  # the open gripper penetrates the object at spawn
     ERROR = "error"  # the trial raised; its message says what
+    # The sim protocol's own (eval/sim.py).
+    NO_PROPOSAL = "no_proposal"  # the policy proposed no grasp on the cloud
 
 
 # The outcomes each protocol can give, in report order.
@@ -32,6 +35,7 @@ EPISODE_OUTCOMES = (
     Outcome.MISSED,
     Outcome.SLIPPED,
     Outcome.NOT_ACTUATED,
+    Outcome.CLOSED_INSTEAD,
     Outcome.INCOMPLETE,
 )
 TRIAL_OUTCOMES = (
@@ -40,6 +44,7 @@ TRIAL_OUTCOMES = (
     Outcome.MISSED,
     Outcome.SLIPPED,
     Outcome.NOT_ACTUATED,
+    Outcome.CLOSED_INSTEAD,
     Outcome.ERROR,
 )
 

@@ -3,9 +3,10 @@
 Every `period` seconds it reads the plant's contact results, the object's state and the
 planner's phase, and accumulates in its (abstract) state: which movable parts the gripper
 pads touch when the actuation starts, whether that contact is kept through the actuation
-(gaps shorter than `max_contact_gap` are forgiven: point contact chatters), the target joint's
-displacement, contact between the robot and the object's fixed parts, and the deepest
-penetration seen. `aograsp_drake.scoring` turns this record into an outcome.
+(gaps shorter than `max_contact_gap` are forgiven: point contact chatters), how far the target
+joint opened (+q, the object metadata's convention) and how far it closed, contact between the
+robot and the object's fixed parts, and the deepest penetration seen. `aograsp_drake.scoring`
+turns this record into an outcome.
 """
 
 import dataclasses as dc
@@ -33,7 +34,9 @@ class EpisodeRecord:
     parts_touched_at_start: list = dc.field(default_factory=list)
     q_target_start: float = float("nan")
     q_target_now: float = float("nan")
-    max_target_displacement: float = 0.0
+    # The furthest the target joint moved from its start toward open (+q) and toward closed (-q).
+    max_target_opening: float = 0.0
+    max_target_closing: float = 0.0
     contact_samples: int = 0
     contact_lost_samples: int = 0
     longest_contact_gap: float = 0.0
@@ -105,9 +108,9 @@ class EpisodeMonitor(LeafSystem):
         target = next((p for p in self._parts.values() if p.link == record.target_part), None)
         if phase == Phase.ACTUATE and target is not None:
             record.q_target_now = float(q_object[target.position_index])
-            record.max_target_displacement = max(
-                record.max_target_displacement, abs(record.q_target_now - record.q_target_start)
-            )
+            moved = record.q_target_now - record.q_target_start
+            record.max_target_opening = max(record.max_target_opening, moved)
+            record.max_target_closing = max(record.max_target_closing, -moved)
             record.contact_samples += 1
             if target.body_index in touched:
                 record.current_gap = 0.0

@@ -9,10 +9,11 @@ import pytest
 from pydrake.math import RigidTransform, RotationMatrix
 
 from aograsp_drake.episode import run_episode
-from aograsp_drake.grasping.handles import handle_grasp
+from aograsp_drake.grasping.handles import handle_grasp, joint_motion
 from aograsp_drake.objects import resolve_object
 from aograsp_drake.scenario import Scenario, make_transform
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
+from aograsp_drake.vocabulary import Outcome
 
 PULL_BACK_G = np.array([0.0, 0.0, -1.0])  # the surface normal away from the object, in G
 
@@ -70,3 +71,25 @@ def test_no_feasible_grasp_ends_cleanly():
     summary = run_episode(scenario, fixed_proposals=[_proposal(scenario, far_away)])
     assert summary["outcome"] == "no_feasible_grasp"
     assert summary["proposals_skipped"] == 1
+
+
+def test_an_open_door_pushed_shut_is_closed_instead_not_success():
+    """The door 40° open, its handle grasped, the pull aimed into the door (+z_G, the approach)
+    instead of out of it: the door swings shut. Moving a joint is not opening it."""
+    name = "cabinet_cylindrical_hinge_left"
+    (joint,) = resolve_object(name).metadata["joints"]
+    (part,) = [p for p in resolve_object(name).metadata["parts"] if p["handles"]][:1]
+    scenario = _scenario(name, {joint["name"]: math.radians(40.0)})
+    X_OP = joint_motion(joint, math.radians(40.0))
+    X_OG = RigidTransform(handle_grasp(part["handles"][0], X_OP))
+    X_WG = scenario.object.pose.GetDeterministicValue() @ X_OG
+    push_in_G = np.array([0.0, 0.0, 1.0])
+    summary = run_episode(
+        scenario, fixed_proposals=[WorldGraspProposal(X_WG, push_in_G, 1.0, 1.0, 0, X_WG.translation())]
+    )
+    assert summary["outcome"] == Outcome.CLOSED_INSTEAD, summary
+    assert not summary["success"]
+    assert math.degrees(summary["joint_closing"]) >= 10.0 and summary["joint_displacement"] < math.radians(
+        10.0
+    )
+    assert summary["object_joint_displacement"][0] < 0.0

@@ -195,3 +195,15 @@ def test_a_bad_pose_is_an_error_and_the_batch_goes_on(cabinet, cabinet_lab):
     results = cabinet_lab.run_trials([np.full((4, 4), np.nan), not_rigid, good])
     assert [r.outcome for r in results] == [Outcome.ERROR, Outcome.ERROR, Outcome.SUCCESS]
     assert "finite" in results[0].message and "rigid" in results[1].message
+
+
+def test_a_pull_that_shuts_the_door_is_closed_instead(cabinet):
+    """The same handle grasp on the open door, dragged along the arc backwards (toward closed):
+    the joint moves past the threshold, but moving is not opening."""
+    part, joint, handle = _door(cabinet)
+    lab = FloatingGripperLab(
+        cabinet, {joint["name"]: math.radians(OPEN_DEG)}, config=FloatingGripperConfig(pull_speed=-0.2)
+    )
+    result = lab.run_trial(handle_grasp(handle, joint_motion(joint, math.radians(OPEN_DEG))))
+    assert result.outcome == Outcome.CLOSED_INSTEAD and not result.success, result
+    assert result.joint_displacement <= -math.radians(10.0)

@@ -17,12 +17,12 @@ from aograsp_drake.datagen.splits import HELD_OUT_SPLITS
 from aograsp_drake.datagen.storage import load_manifest, shard_info
 from aograsp_drake.eval.policies import ORACLE, PolicySpec
 from aograsp_drake.grasping.proposals import RANKING
+from aograsp_drake.vocabulary import Outcome
 
 # Top-1 is the best score x quality among the 64 highest-scoring points: the pool the ranking
 # was chosen with (grasping/proposals.py), a third of the runner's 200 and of its orientation
 # search, which runs once per evaluated cloud here.
 TOP1_CANDIDATE_POOL = 64
-NO_PROPOSAL = "no_proposal"
 
 
 class SimEvalError(ValueError):
@@ -159,7 +159,13 @@ def run_sim_job(job: dict) -> list[dict]:
         )
         if not proposals:
             records.append(
-                dict(record, success=False, outcome=NO_PROPOSAL, part_link="", joint_displacement=0.0)
+                dict(
+                    record,
+                    success=False,
+                    outcome=Outcome.NO_PROPOSAL.value,
+                    part_link="",
+                    joint_displacement=0.0,
+                )
             )
             continue
         # The generator's object sits at X_WO = I, so X_OG = X_WC X_CG.
