@@ -31,3 +31,37 @@ def atomic_output(path: str | os.PathLike):
 def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
     with atomic_output(path) as stream:
         stream.write(data)
+
+
+class OutputPathError(ValueError):
+    """An output path that cannot be written; the message is one line."""
+
+
+def check_writable(path: str | os.PathLike, what: str = "output") -> None:
+    """Raises OutputPathError unless `path` can be written (creating its missing folders), so
+    that a command refuses a bad output path before its work, not after."""
+    path = Path(path)
+    if path.is_dir():
+        raise OutputPathError(f"{what} {path}: is a directory, expected a file path")
+    if path.exists() and not os.access(path, os.W_OK):
+        raise OutputPathError(f"{what} {path}: not writable")
+    check_writable_dir(path.parent, what, label=str(path))
+
+
+def check_writable_dir(directory: str | os.PathLike, what: str = "output", label: str | None = None) -> None:
+    """Raises OutputPathError unless `directory` is, or can be made as, a writable folder."""
+    directory = Path(os.path.abspath(directory))
+    label = label or str(directory)
+    existing = directory
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir():
+        raise OutputPathError(f"{what} {label}: {existing} is a file, not a folder")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise OutputPathError(f"{what} {label}: folder {existing} is not writable")
+    if existing == directory:
+        # os.access says yes to root even on a read-only mount; a real file creation does not lie.
+        try:
+            tempfile.TemporaryFile(dir=directory).close()
+        except OSError as e:
+            raise OutputPathError(f"{what} {label}: cannot write in {directory}: {e.strerror}") from None

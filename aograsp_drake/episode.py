@@ -27,6 +27,7 @@ def run_episode(
         object_model = resolve_scenario_object(scenario)
     except (KeyError, ValueError, FileNotFoundError) as e:
         raise ScenarioError(f"object: {e}") from None
+    _check_joint_names(scenario, object_model)
     diagram = MakeEpisodeDiagram(
         scenario, meshcat=meshcat, object_model=object_model, fixed_proposals=fixed_proposals
     )
@@ -69,6 +70,22 @@ def run_episode(
         "flange_drift_mm": round(1000.0 * float(np.linalg.norm(p_WF_end - p_WF_start)), 4),
         "object_joint_displacement": [round(float(d), 6) for d in (q_object_end - q_object_start)],
     }
+
+
+def _check_joint_names(scenario: Scenario, object_model) -> None:
+    """An unknown name in object.joint_positions is a scenario error, found before the diagram
+    is built (the station would raise it from inside MakeEpisodeDiagram)."""
+    if not scenario.object.joint_positions:
+        return
+    if object_model is None:
+        raise ScenarioError("object.joint_positions: given, but the scenario has no object")
+    joints = [joint["name"] for joint in object_model.metadata.get("joints", [])]
+    unknown = [name for name in scenario.object.joint_positions if name not in joints]
+    if unknown:
+        raise ScenarioError(
+            f"object.joint_positions: {object_model.name} has no joint {', '.join(map(repr, unknown))} "
+            f"(joints: {', '.join(joints) or 'none'})"
+        )
 
 
 def _score(diagram, context, scenario: Scenario) -> dict:

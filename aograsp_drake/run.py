@@ -8,10 +8,12 @@ and keeps serving until Ctrl-C.
 import argparse
 import json
 import logging
+import math
 import sys
 import time
 from pathlib import Path
 
+from aograsp_drake.atomic_io import OutputPathError, check_writable
 from aograsp_drake.scenario import ScenarioError, load_scenario
 
 
@@ -38,6 +40,15 @@ def _parse_args(argv):
     return parser.parse_args(argv)
 
 
+def _yaml_float(value: float) -> str:
+    """YAML spells NaN and infinities .nan/.inf; Python's repr would read back as a string."""
+    if math.isnan(value):
+        return ".nan"
+    if math.isinf(value):
+        return ".inf" if value > 0 else "-.inf"
+    return repr(value)
+
+
 def main(argv=None) -> int:
     args = _parse_args(argv)
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
@@ -46,13 +57,15 @@ def main(argv=None) -> int:
         overrides.append(f"policy.name={args.policy}")
     if args.checkpoint:
         overrides.append(f"policy.checkpoint={args.checkpoint}")
+    if args.duration is not None:  # an override, so that it gets the same checks as --set
+        overrides.append(f"simulation_duration={_yaml_float(args.duration)}")
     try:
         scenario = load_scenario(args.scenario, overrides)
-    except ScenarioError as e:
+        if args.html:
+            check_writable(args.html, "--html")  # before the episode, whose result it would lose
+    except (ScenarioError, OutputPathError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    if args.duration is not None:
-        scenario.simulation_duration = args.duration
 
     from aograsp_drake.episode import run_episode  # pydrake start-up only after the YAML checks.
 

@@ -178,7 +178,10 @@ def load_scenario(filename: str | Path, overrides: typing.Sequence[str] = ()) ->
         where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
         raise ScenarioError(f"{path}: not valid YAML{where}: {getattr(e, 'problem', e)}") from None
     if tree is None:
-        tree = {}
+        # Drake's loader would fail on it with a TypeError about NoneType that names nothing.
+        raise ScenarioError(
+            f"{path}: the file is empty; a scenario is a YAML mapping of fields ({{}} for all defaults)"
+        )
     _check_tree(tree, Scenario, path="", filename=path)
     try:
         scenario = yaml_load_typed(schema=Scenario, data=text)
@@ -319,7 +322,11 @@ def _parse_typed(raw: str, field_type, key: str):
         _check_tree(tree, field_type, key, filename=Path("--set"))
     except ScenarioError as e:
         raise ScenarioError(str(e).replace("--set: ", "--set ", 1)) from None
-    wrapper = dc.make_dataclass("Override", [("value", field_type, dc.field(default=None))])
+    # Drake's loader merges a mapping into the field's default, so a dict or list field needs an
+    # empty one, not None.
+    origin = typing.get_origin(field_type)
+    default = dc.field(default_factory=origin) if origin in (dict, list) else dc.field(default=None)
+    wrapper = dc.make_dataclass("Override", [("value", field_type, default)])
     try:
         return yaml_load_typed(schema=wrapper, data=f"value: {raw}").value
     except Exception as e:
@@ -355,5 +362,76 @@ def _check_values(scenario: Scenario, filename: Path) -> None:
         value = getattr(scenario.object, name)
         if value and not Path(value).is_file():
             problems.append(f"object.{name}: file not found: {value}")
+    problems += _validate(scenario)
     if problems:
         raise ScenarioError(f"{filename}: {problems[0]}")
+
+
+def _validate(scenario: Scenario) -> list[str]:
+    """The checks whose failure would otherwise surface deep inside Drake (`Failure at ...`) or
+    as a traceback: non-finite numbers anywhere, unnamed joints, unusable model/metadata pairs."""
+    problems = []
+    _check_finite(scenario, "", problems)
+    for joint_name in scenario.object.joint_positions:
+        if not str(joint_name).strip():
+            problems.append("object.joint_positions: an empty joint name")
+    problems += _check_object_files(scenario.object)
+    return problems
+
+
+def _check_finite(value, path: str, problems: list[str]) -> None:
+    fields = _schema_fields(type(value))
+    if fields is not None:
+        for name in fields:
+            _check_finite(getattr(value, name), _join(path, name), problems)
+    elif isinstance(value, dict):
+        for key, child in value.items():
+            _check_finite(child, _join(path, str(key)), problems)
+    elif isinstance(value, (list, tuple, np.ndarray)):
+        array = np.asarray(value)
+        if array.dtype.kind == "f":
+            if not np.isfinite(array).all():
+                problems.append(f"{path}: must be finite, got {[float(v) for v in array.ravel()]}")
+        elif array.dtype.kind == "O":
+            for i, child in enumerate(value):
+                _check_finite(child, f"{path}[{i}]", problems)
+    elif isinstance(value, float) and not math.isfinite(value):
+        problems.append(f"{path}: must be finite, got {value}")
+
+
+def _check_object_files(config: ObjectConfig) -> list[str]:
+    """The station welds the model's link `base` to the world and reads the metadata's
+    joints, parts and bbox; check both files for that now, not after Drake has parsed them."""
+    import json
+    import xml.etree.ElementTree as ET
+
+    model, metadata = config.model_file, config.metadata_file
+    if metadata and not model:
+        return ["object.metadata_file: given without object.model_file (the model it describes)"]
+    if not model or not Path(model).is_file():
+        return []
+    problems = []
+    if metadata and Path(metadata).is_file():
+        try:
+            meta = json.loads(Path(metadata).read_text())
+        except (ValueError, UnicodeDecodeError) as e:
+            return [f"object.metadata_file: not valid JSON: {_one_line(e)}"]
+        missing = {"joints", "parts", "bbox"} - set(meta if isinstance(meta, dict) else {})
+        if missing:
+            problems.append(f"object.metadata_file: metadata lacks {sorted(missing)}")
+    elif Path(model).suffix.lower() != ".urdf" and not Path(model).with_suffix(".json").is_file():
+        problems.append("object.model_file: an SDFormat model needs object.metadata_file")
+    if Path(model).suffix.lower() == ".urdf":
+        try:
+            robot = ET.parse(model).getroot()
+        except ET.ParseError as e:
+            return problems + [f"object.model_file: not valid URDF XML: {e}"]
+        links = [link.get("name") for link in robot.findall("link")]
+        children = {child.get("link") for child in robot.findall("joint/child")}
+        roots = [name for name in links if name not in children]
+        if roots != ["base"]:
+            problems.append(
+                f"object.model_file: the station welds the model's root link 'base' to the world; "
+                f"this URDF's root link is {', '.join(map(repr, roots)) or 'missing'} (rename it 'base')"
+            )
+    return problems
