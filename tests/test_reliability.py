@@ -1,6 +1,7 @@
 """Issue 19: no input error becomes a result, no worker outlives its parent, every bad input gets
 one line. One test (or a few) per numbered defect of the issue; each names its item."""
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -192,3 +193,130 @@ def test_item10_a_non_positive_top_k_is_refused(tmp_path, capsys):
     np.save(tmp_path / "cloud.npy", _door_cloud(800))
     args = [str(tmp_path / "cloud.npy"), "--out", str(tmp_path / "r.npz"), "--top-k", "-3"]
     assert "--top-k: must be at least 1, got -3" in _one_line_error(capsys, _predict(*args))
+
+
+# ---- eval: 1, 7, 8, 10 -----------------------------------------------------------------------
+
+PROCEDURAL_VAL = Path(__file__).resolve().parents[1] / "scenarios" / "procedural_val"
+GHOST_ROW = "closed_box_ghost,closed,category=Box,Box:100000\n"
+
+
+def _suite(tmp_path: Path, rows: str, header: str = "name,state,cell,object\n") -> Path:
+    suite = tmp_path / "S"
+    suite.mkdir(exist_ok=True)
+    (suite / "suite.csv").write_text(header + rows)
+    return suite
+
+
+def _eval(suite: Path, out: Path) -> int:
+    from aograsp_drake.eval.__main__ import main
+
+    args = ["realworld", "--suite", str(suite), "--policies", "rigid", "--out", str(out)]
+    return main([*args, "--replays", "0", "--workers", "0", "--no-progress"])
+
+
+def test_item1_a_missing_scene_is_a_run_error_not_a_cached_failure(tmp_path, capsys, monkeypatch):
+    suite, out = _suite(tmp_path, GHOST_ROW), tmp_path / "OUT"
+    assert _eval(suite, out) == 2
+    err = capsys.readouterr().err
+    assert "closed_box_ghost (rigid):" in err and "scenario file not found" in err and "Traceback" not in err
+    assert "1 of 1 jobs could not be set up" in err
+    assert not list((out / "episodes").iterdir()) and not (out / "report.md").exists()
+
+    # Restored, the scene runs (it was not cached as done); a stand-in episode keeps this fast.
+    (suite / "closed_box_ghost.yaml").write_bytes((PROCEDURAL_VAL / "closed_box_0.yaml").read_bytes())
+    ran = []
+
+    def episode(job):
+        ran.append(job["name"])
+        return [
+            dict(
+                protocol="realworld",
+                scene=job["name"],
+                state=job["state"],
+                cell=job["cell"],
+                object=job["object"],
+                policy="rigid",
+                success=True,
+                outcome="success",
+            )
+        ]
+
+    monkeypatch.setattr("aograsp_drake.eval.realworld.run_realworld_job", episode)
+    assert _eval(suite, out) == 0
+    assert "0 already done, 1 to run" in capsys.readouterr().out and ran == ["closed_box_ghost"]
+    records = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
+    assert [(r["scene"], r["success"]) for r in records] == [("closed_box_ghost", True)]
+
+
+def test_item1_an_error_inside_a_valid_simulation_stays_an_outcome(monkeypatch):
+    from aograsp_drake.eval import realworld
+
+    def failing_episode(*_, **__):
+        raise RuntimeError("Failure at solver.cc:12 in Solve(): condition 'ok' failed.")
+
+    monkeypatch.setattr(realworld, "episode_scenario", lambda job: None)
+    monkeypatch.setattr("aograsp_drake.episode.run_episode", failing_episode)
+    job = dict(name="n", state="closed", cell="c", object="o", policy=dict(label="rigid"))
+    (record,) = realworld.run_realworld_job(job)
+    assert record["outcome"] == "error" and not record["success"] and "solver.cc" in record["message"]
+
+
+def test_item7_the_job_key_is_the_resolved_scene_and_its_content(tmp_path, monkeypatch):
+    from aograsp_drake.eval.jobs import job_key
+    from aograsp_drake.eval.policies import parse_policies
+    from aograsp_drake.eval.realworld import plan_realworld_jobs
+
+    suite = _suite(tmp_path, "closed_box_0,closed,category=Box,Box:100000\n")
+    (suite / "closed_box_0.yaml").write_bytes((PROCEDURAL_VAL / "closed_box_0.yaml").read_bytes())
+    specs = parse_policies("rigid")
+    absolute = [job_key(j) for j in plan_realworld_jobs(specs, suite_dir=suite)]
+    monkeypatch.chdir(tmp_path)
+    assert [job_key(j) for j in plan_realworld_jobs(specs, suite_dir=Path("S"))] == absolute
+    monkeypatch.chdir(suite)
+    assert [job_key(j) for j in plan_realworld_jobs(specs, suite_dir=Path("../S/."))] == absolute
+    with open(suite / "closed_box_0.yaml", "a") as f:
+        f.write("random_seed: 5\n")
+    assert [job_key(j) for j in plan_realworld_jobs(specs, suite_dir=suite)] != absolute
+
+
+@pytest.mark.parametrize(
+    "header, rows, expected",
+    [
+        ("name,cell,object\n", "a,b,c\n", "no state column"),  # item 8: was a KeyError traceback
+        ("", "", "no name, state, cell, object column"),  # item 10: an empty file
+        ("name,state,cell,object\n", "", "no scenes"),  # item 10: was an empty report, exit 0
+    ],
+)
+def test_item8_item10_a_malformed_or_empty_suite_csv_is_one_line(tmp_path, capsys, header, rows, expected):
+    suite, out = _suite(tmp_path, rows, header), tmp_path / "OUT"
+    assert _eval(suite, out) == 2
+    assert expected in _one_line_error(capsys, 2) and not (out / "report.md").exists()
+
+
+# ---- 8: datagen arguments ---------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "args, expected",
+    [
+        (["--categories", "Fridge"], "not Fridge"),
+        (["--instances-per-category", "0"], "--instances-per-category: must be at least 1, got 0"),
+        (["--out", "{file}"], "is a file, not a folder"),
+        (["--out", "{file}/sub"], "is a file, not a folder"),
+    ],
+)
+def test_item8_datagen_bad_arguments_are_one_line_before_any_work(
+    tmp_path, capsys, monkeypatch, args, expected
+):
+    from aograsp_drake.datagen import __main__ as datagen
+
+    def no_work(*_, **__):
+        raise AssertionError("generation started despite bad arguments")
+
+    monkeypatch.setattr("aograsp_drake.datagen.run.generate", no_work)
+    (tmp_path / "a_file").write_text("")
+    argv = dict(zip(["--instances-per-category", "--out"], ["1", str(tmp_path / "out")]))
+    argv.update(zip(args[::2], [a.format(file=tmp_path / "a_file") for a in args[1::2]]))
+    flat = [a for k, v in argv.items() for a in (k, v)]
+    assert expected in _one_line_error(capsys, datagen.main(["--no-progress", *flat]))

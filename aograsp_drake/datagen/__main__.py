@@ -37,6 +37,25 @@ def make_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _check_arguments(args) -> None:
+    """Everything that can be refused before any work, as one-line ValueErrors."""
+    from aograsp_drake.atomic_io import check_writable_dir
+
+    for flag, value, least in (
+        ("--instances-per-category", args.instances_per_category, 1),
+        ("--states", args.states, 1),
+        ("--views", args.views, 1),
+        ("--trials-per-state", args.trials_per_state, 1),
+        ("--width", args.width, 1),
+        ("--height", args.height, 1),
+        ("--first-instance", args.first_instance, 0),
+        ("--workers", args.workers, 0),
+    ):
+        if value < least:
+            raise ValueError(f"{flag}: must be at least {least}, got {value}")
+    check_writable_dir(args.out, "--out")
+
+
 def main(argv=None) -> int:
     from aograsp_drake.datagen.run import generate, plan_units
     from aograsp_drake.datagen.work import ViewConfig
@@ -44,18 +63,23 @@ def main(argv=None) -> int:
     args = make_parser().parse_args(argv)
     categories = args.categories.split(",") if args.categories else list(SPLIT_CATEGORIES[args.split])
     views = ViewConfig(num_views=args.views, width=args.width, height=args.height, noise=args.noise)
-    units = plan_units(
-        args.out,
-        args.split,
-        categories,
-        args.instances_per_category,
-        args.states,
-        args.views,
-        args.trials_per_state,
-        args.seed,
-        args.first_instance,
-        views=views,
-    )
+    try:
+        _check_arguments(args)
+        units = plan_units(
+            args.out,
+            args.split,
+            categories,
+            args.instances_per_category,
+            args.states,
+            args.views,
+            args.trials_per_state,
+            args.seed,
+            args.first_instance,
+            views=views,
+        )
+    except ValueError as e:  # OutputPathError, unknown categories, seed ranges
+        print(f"error: {' '.join(str(e).split())}", file=sys.stderr)
+        return 2
     run_config = dict(
         split=args.split,
         categories=categories,

@@ -94,7 +94,7 @@ def _command_line(argv) -> str:
 def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     args = _parser().parse_args(argv)
-    from aograsp_drake.eval.jobs import run_jobs
+    from aograsp_drake.eval.jobs import JobsNotSetUp, run_jobs
     from aograsp_drake.eval.policies import PolicyError, check_checkpoints_load, parse_policies
     from aograsp_drake.eval.realworld import (
         RealWorldEvalError,
@@ -150,18 +150,34 @@ def main(argv=None) -> int:
         return 2
     if args.max_jobs is not None:
         jobs = jobs[: args.max_jobs]
+    if not jobs:  # else an empty report, as if zero episodes were a result
+        print("error: no jobs to run (an empty suite or data set, or --max-jobs 0)", file=sys.stderr)
+        return 2
     out = args.out
     out.mkdir(parents=True, exist_ok=True)
-    records = run_jobs(
-        function,
-        jobs,
-        out,
-        args.workers,
-        args.backend,
-        args.ray_address,
-        show_progress=not args.no_progress,
-        description=args.protocol,
-    )
+    try:
+        records = run_jobs(
+            function,
+            jobs,
+            out,
+            args.workers,
+            args.backend,
+            args.ray_address,
+            show_progress=not args.no_progress,
+            description=args.protocol,
+        )
+    except JobsNotSetUp as e:
+        # No report: one left out would be silently short. The jobs that ran are stored.
+        for job, message in e.failures:
+            label = f"{job.get('name', job.get('shard', '?'))} ({job['policy']['label']})"
+            print(f"error: {label}: {' '.join(message.split())}", file=sys.stderr)
+        names = sorted({job.get("name", job.get("shard", "?")) for job, _ in e.failures})
+        print(
+            f"error: {len(e.failures)} of {len(jobs)} jobs could not be set up (not run, not counted, "
+            f"no report): {', '.join(names)}; fix them and rerun to resume",
+            file=sys.stderr,
+        )
+        return 2
 
     replays = {}
     if args.protocol == "realworld" and args.replays > 0:

@@ -23,6 +23,21 @@ from aograsp_drake.parallel import map_unordered, single_threaded_numerics
 EPISODE_DIR = "episodes"
 
 
+class JobSetupError(Exception):
+    """Raised by a job function when the job's inputs cannot be set up (a missing scene, a bad
+    object, an invalid scenario): an error of the run, not a result. Such a job is not stored,
+    so a rerun after the fix runs it."""
+
+
+class JobsNotSetUp(Exception):
+    """Some jobs could not be set up; `failures` are (job, message) pairs, in planned order.
+    The other jobs ran and are stored."""
+
+    def __init__(self, failures: list[tuple[dict, str]]):
+        super().__init__(f"{len(failures)} jobs could not be set up")
+        self.failures = failures
+
+
 def job_key(job: dict) -> str:
     return hashlib.sha256(json.dumps(job, sort_keys=True).encode()).hexdigest()[:16]
 
@@ -63,7 +78,9 @@ def run_jobs(
 ) -> list[dict]:
     """Runs the jobs not yet in the store; returns every job's records in planned order.
 
-    `function(job) -> list of record dicts`, each with at least "policy" and "success".
+    `function(job) -> list of record dicts`, each with at least "policy" and "success"; it
+    raises JobSetupError for a job that cannot be set up. Those jobs are neither stored nor
+    counted, and after every other job has run, run_jobs raises JobsNotSetUp naming them.
     """
     from rich.console import Console
     from rich.progress import (
@@ -95,12 +112,17 @@ def run_jobs(
         TextColumn("ETA"),
         TimeRemainingColumn(),
     )
+    failures = {}
     with Progress(*columns, console=console, disable=not show_progress) as progress:
         task = progress.add_task(description, total=len(todo), rates="")
         for result in map_unordered(
             _run_keyed, [(function, job) for job in todo], workers, backend, ray_address
         ):
             key, job, records = result
+            if isinstance(records, str):  # the job's JobSetupError message
+                failures[key] = (job, records)
+                progress.update(task, advance=1)
+                continue
             store.save(key, job, records)
             for record in records:
                 counts[record["policy"]] += 1
@@ -112,11 +134,16 @@ def run_jobs(
                     f"[{progress.tasks[0].completed}/{len(todo)}] {rates} | "
                     f"{(time.perf_counter() - start) / 60:.1f} min"
                 )
+    if failures:
+        raise JobsNotSetUp([failures[key] for key in keys if key in failures])
     return store.records(keys)
 
 
-def _run_keyed(function_and_job) -> tuple[str, dict, list[dict]]:
+def _run_keyed(function_and_job) -> tuple[str, dict, list[dict] | str]:
     function, job = function_and_job
     job = dict(job)
     key = job.pop("key")
-    return key, job, function(job)
+    try:
+        return key, job, function(job)
+    except JobSetupError as e:  # returned, not raised: one bad job must not end the others
+        return key, job, str(e)

@@ -5,6 +5,7 @@ scored as in the paper), once per policy. One job per (scene, policy)."""
 from __future__ import annotations
 
 import csv
+import hashlib
 from pathlib import Path
 
 from aograsp_drake.eval.policies import PolicySpec
@@ -13,6 +14,7 @@ from aograsp_drake.paths import REPO_ROOT
 
 SUITE_DIR = REPO_ROOT / "scenarios" / "realworld"
 SUITE_CSV = "suite.csv"
+SUITE_COLUMNS = ("name", "state", "cell", "object")
 
 
 class RealWorldEvalError(ValueError):
@@ -27,7 +29,38 @@ def load_suite(suite_dir: Path = SUITE_DIR) -> list[dict]:
             f"{path} not found; write the suite with `python -m aograsp_drake.scenes make-suite realworld`"
         )
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        columns = reader.fieldnames or []
+    missing = [c for c in SUITE_COLUMNS if c not in columns]
+    if missing:
+        raise RealWorldEvalError(
+            f"{path}: no {', '.join(missing)} column (a suite.csv has the header {','.join(SUITE_COLUMNS)})"
+        )
+    if not rows:
+        raise RealWorldEvalError(f"{path}: no scenes (only a header, or empty)")
+    blank = [i + 2 for i, row in enumerate(rows) if not all((row[c] or "").strip() for c in SUITE_COLUMNS)]
+    if blank:
+        raise RealWorldEvalError(f"{path}: line {blank[0]}: every row needs {', '.join(SUITE_COLUMNS)}")
+    return rows
+
+
+def scene_key_fields(scene_path: Path) -> dict:
+    """The scene as a job names it: its resolved path (relative to the repository when inside
+    it, so that keys do not depend on the clone's location) and its content's hash, so that a
+    suite given as a relative or absolute --suite is the same job, and an edited scene is not."""
+    resolved = Path(scene_path).resolve()
+    try:
+        name = str(resolved.relative_to(REPO_ROOT.resolve()))
+    except ValueError:
+        name = str(resolved)
+    digest = hashlib.sha256(resolved.read_bytes()).hexdigest()[:16] if resolved.is_file() else "missing"
+    return dict(scene=name, scene_sha256=digest)
+
+
+def _scene_path(job: dict) -> Path:
+    path = Path(job["scene"])
+    return path if path.is_absolute() else REPO_ROOT / path
 
 
 def plan_realworld_jobs(
@@ -44,7 +77,7 @@ def plan_realworld_jobs(
     return [
         dict(
             protocol="realworld",
-            scene=str(Path(suite_dir) / f"{row['name']}.yaml"),
+            **scene_key_fields(Path(suite_dir) / f"{row['name']}.yaml"),
             name=row["name"],
             state=row["state"],
             cell=row["cell"],
@@ -65,14 +98,15 @@ def episode_scenario(job: dict):
     overrides = [f"policy.name={spec['name']}"]
     if spec["checkpoint"]:
         overrides.append(f"policy.checkpoint={spec['checkpoint']}")
-    scenario = load_scenario(job["scene"], overrides)
+    scenario = load_scenario(_scene_path(job), overrides)
     scenario.random_seed += job["seed"]
     return scenario
 
 
 def run_realworld_job(job: dict, meshcat=None) -> list[dict]:
-    """The one record of a (scene, policy) episode."""
+    """The one record of a (scene, policy) episode; JobSetupError when it cannot be set up."""
     from aograsp_drake.episode import run_episode
+    from aograsp_drake.eval.jobs import JobSetupError
     from aograsp_drake.scenario import ScenarioError
 
     record = dict(
@@ -85,8 +119,8 @@ def run_realworld_job(job: dict, meshcat=None) -> list[dict]:
     )
     try:
         summary = run_episode(episode_scenario(job), meshcat=meshcat, record=meshcat is not None)
-    except ScenarioError as e:
-        return [dict(record, success=False, outcome="error", message=str(e))]
+    except ScenarioError as e:  # the scene, not the policy: no record, so never counted or cached
+        raise JobSetupError(str(e)) from None
     except RuntimeError as e:  # a Drake failure inside one episode is that episode's outcome
         return [
             dict(
