@@ -320,3 +320,118 @@ def test_item8_datagen_bad_arguments_are_one_line_before_any_work(
     argv.update(zip(args[::2], [a.format(file=tmp_path / "a_file") for a in args[1::2]]))
     flat = [a for k, v in argv.items() for a in (k, v)]
     assert expected in _one_line_error(capsys, datagen.main(["--no-progress", *flat]))
+
+
+# ---- 2, 4: workers die with their parent; Ctrl-C stops queued and running work ----------------
+
+WORKER_SCRIPT = """
+import sys, time
+from pathlib import Path
+from aograsp_drake.parallel import map_unordered
+
+def job(marker):
+    Path(marker).write_text("")
+    time.sleep(60)
+    return marker
+
+if __name__ == "__main__":
+    for done in map_unordered(job, [f"{sys.argv[1]}/started_{i}" for i in range(3)], workers=1):
+        Path(done + ".done").write_text("")
+"""
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            out.append(int(stat.parent.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:  # a zombie is dead: in a container, PID 1 may never reap it
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _start_worker_script(tmp_path: Path):
+    import subprocess
+    import sys
+    import time
+
+    script = tmp_path / "workers.py"
+    script.write_text(WORKER_SCRIPT)
+    parent = subprocess.Popen([sys.executable, str(script), str(tmp_path)], start_new_session=True)
+    deadline = time.monotonic() + 60
+    while not (tmp_path / "started_0").exists():
+        assert time.monotonic() < deadline and parent.poll() is None, "the worker never started its job"
+        time.sleep(0.05)
+    children = _children(parent.pid)
+    assert children
+    return parent, children
+
+
+def test_item2_kill_9_of_the_parent_leaves_no_worker_alive(tmp_path):
+    import os
+    import signal
+    import time
+
+    parent, children = _start_worker_script(tmp_path)
+    os.kill(parent.pid, signal.SIGKILL)
+    parent.wait()
+    time.sleep(5.0)
+    alive = [pid for pid in children if _alive(pid)]
+    for pid in alive:  # do not leave the orphans of a failing run behind
+        os.kill(pid, signal.SIGKILL)
+    assert not alive, f"workers {alive} outlived their killed parent"
+    assert not list(tmp_path.glob("started_[12]"))
+
+
+def test_item4_ctrl_c_stops_queued_and_running_jobs_within_2_s(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import time
+
+    parent, children = _start_worker_script(tmp_path)
+    start = time.monotonic()
+    os.killpg(parent.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the whole process group
+    try:
+        parent.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        os.killpg(parent.pid, signal.SIGKILL)
+        raise AssertionError("still running 10 s after Ctrl-C") from None
+    elapsed = time.monotonic() - start
+    time.sleep(0.5)
+    alive = [pid for pid in children if _alive(pid)]
+    for pid in alive:
+        os.kill(pid, signal.SIGKILL)
+    assert elapsed < 2.5 and not alive, (elapsed, alive)
+    assert not list(tmp_path.glob("started_[12]")) and not list(tmp_path.glob("*.done"))
+
+
+def test_item4_an_interrupted_datagen_run_lists_exactly_the_shards_on_disk(tmp_path, monkeypatch):
+    import dataclasses as dc
+
+    from aograsp_drake.datagen import run as datagen_run
+    from aograsp_drake.datagen.storage import MANIFEST_NAME
+
+    units = datagen_run.plan_units(tmp_path, "train", ["Box"], 1, num_states=2, num_views=1, num_trials=10)
+
+    def interrupted(function, jobs, *_):
+        yield function(jobs[0])
+        function(jobs[1])  # a worker finishes its shard while the parent takes the Ctrl-C
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(datagen_run, "map_unordered", interrupted)
+    config = dict(split="train", categories=["Box"], views=dc.asdict(units[0].views))
+    with pytest.raises(KeyboardInterrupt):
+        datagen_run.generate(units, config, workers=0, show_progress=False)
+    manifest = json.loads((tmp_path / MANIFEST_NAME).read_text())
+    on_disk = sorted(p.name for p in (tmp_path / "shards").glob("*.npz"))
+    assert [Path(s["file"]).name for s in manifest["shards"]] == on_disk == ["Box_0_s00.npz", "Box_0_s01.npz"]

@@ -91,9 +91,21 @@ def main(argv=None) -> int:
         views=dc.asdict(views),
         sampling=dc.asdict(units[0].sampling),
     )
-    generate(
-        units, run_config, args.workers, args.backend, args.ray_address, show_progress=not args.no_progress
-    )
+    try:
+        generate(
+            units,
+            run_config,
+            args.workers,
+            args.backend,
+            args.ray_address,
+            show_progress=not args.no_progress,
+        )
+    except KeyboardInterrupt:
+        print(
+            f"interrupted: {args.out}/manifest.json lists the shards on disk; rerun the same command to resume",
+            file=sys.stderr,
+        )
+        return 130
     return 0
 
 

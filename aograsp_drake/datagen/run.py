@@ -237,30 +237,37 @@ def generate(
         TextColumn("ETA"),
         TimeRemainingColumn(),
     )
-    with Progress(*columns, console=console, disable=not show_progress) as progress:
-        task = progress.add_task("shards", total=len(todo), rate=0.0, cloud_rate=0.0, positives=0)
-        for summary in iterate:
-            trials += summary["trials"]
-            positives += summary["positives"]
-            clouds += summary["clouds"]
-            elapsed = time.perf_counter() - start
-            progress.update(
-                task,
-                advance=1,
-                rate=trials / elapsed,
-                cloud_rate=60.0 * clouds / elapsed,
-                positives=positives,
-            )
-            if show_progress and not console.is_terminal:  # a log file: one line per shard
-                done = progress.tasks[0].completed
-                console.print(
-                    f"[{done}/{len(todo)}] {summary['shard']}: {summary['positives']}/{summary['trials']} "
-                    f"positives, {summary['clouds']} clouds, {summary['wall_time']:.1f} s | "
-                    f"{trials / elapsed:.1f} trials/s, {60.0 * clouds / elapsed:.1f} clouds/min, "
-                    f"{positives} positives, {elapsed / 60:.1f} min"
+    try:
+        with Progress(*columns, console=console, disable=not show_progress) as progress:
+            task = progress.add_task("shards", total=len(todo), rate=0.0, cloud_rate=0.0, positives=0)
+            for summary in iterate:
+                trials += summary["trials"]
+                positives += summary["positives"]
+                clouds += summary["clouds"]
+                elapsed = time.perf_counter() - start
+                progress.update(
+                    task,
+                    advance=1,
+                    rate=trials / elapsed,
+                    cloud_rate=60.0 * clouds / elapsed,
+                    positives=positives,
                 )
-            # Keep the manifest current, so a killed run still lists what it finished.
-            write_json_atomic(out_dir / MANIFEST_NAME, build_manifest(out_dir, units, run_config))
+                if show_progress and not console.is_terminal:  # a log file: one line per shard
+                    done = progress.tasks[0].completed
+                    console.print(
+                        f"[{done}/{len(todo)}] {summary['shard']}: {summary['positives']}/{summary['trials']} "
+                        f"positives, {summary['clouds']} clouds, {summary['wall_time']:.1f} s | "
+                        f"{trials / elapsed:.1f} trials/s, {60.0 * clouds / elapsed:.1f} clouds/min, "
+                        f"{positives} positives, {elapsed / 60:.1f} min"
+                    )
+                # Keep the manifest current, so a killed run still lists what it finished.
+                write_json_atomic(out_dir / MANIFEST_NAME, build_manifest(out_dir, units, run_config))
+    except BaseException:
+        # Ctrl-C or a failed unit: stop the workers first (a shard they finish meanwhile is
+        # renamed into place atomically), then list exactly the shards on disk.
+        iterate.close()
+        write_json_atomic(out_dir / MANIFEST_NAME, build_manifest(out_dir, units, run_config))
+        raise
     manifest = build_manifest(out_dir, units, run_config)
     write_json_atomic(out_dir / MANIFEST_NAME, manifest)
     elapsed = time.perf_counter() - start

@@ -166,6 +166,9 @@ def main(argv=None) -> int:
             show_progress=not args.no_progress,
             description=args.protocol,
         )
+    except KeyboardInterrupt:
+        print(f"interrupted: finished jobs are kept in {out}/episodes; rerun to resume", file=sys.stderr)
+        return 130
     except JobsNotSetUp as e:
         # No report: one left out would be silently short. The jobs that ran are stored.
         for job, message in e.failures:

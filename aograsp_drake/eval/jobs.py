@@ -113,27 +113,30 @@ def run_jobs(
         TimeRemainingColumn(),
     )
     failures = {}
-    with Progress(*columns, console=console, disable=not show_progress) as progress:
-        task = progress.add_task(description, total=len(todo), rates="")
-        for result in map_unordered(
-            _run_keyed, [(function, job) for job in todo], workers, backend, ray_address
-        ):
-            key, job, records = result
-            if isinstance(records, str):  # the job's JobSetupError message
-                failures[key] = (job, records)
-                progress.update(task, advance=1)
-                continue
-            store.save(key, job, records)
-            for record in records:
-                counts[record["policy"]] += 1
-                successes[record["policy"]] += bool(record["success"])
-            rates = ", ".join(f"{p} {successes[p]}/{counts[p]}" for p in counts)
-            progress.update(task, advance=1, rates=rates)
-            if show_progress and not console.is_terminal:
-                console.print(
-                    f"[{progress.tasks[0].completed}/{len(todo)}] {rates} | "
-                    f"{(time.perf_counter() - start) / 60:.1f} min"
-                )
+    iterate = map_unordered(_run_keyed, [(function, job) for job in todo], workers, backend, ray_address)
+    try:
+        with Progress(*columns, console=console, disable=not show_progress) as progress:
+            task = progress.add_task(description, total=len(todo), rates="")
+            for result in iterate:
+                key, job, records = result
+                if isinstance(records, str):  # the job's JobSetupError message
+                    failures[key] = (job, records)
+                    progress.update(task, advance=1)
+                    continue
+                store.save(key, job, records)
+                for record in records:
+                    counts[record["policy"]] += 1
+                    successes[record["policy"]] += bool(record["success"])
+                rates = ", ".join(f"{p} {successes[p]}/{counts[p]}" for p in counts)
+                progress.update(task, advance=1, rates=rates)
+                if show_progress and not console.is_terminal:
+                    console.print(
+                        f"[{progress.tasks[0].completed}/{len(todo)}] {rates} | "
+                        f"{(time.perf_counter() - start) / 60:.1f} min"
+                    )
+    except BaseException:
+        iterate.close()  # Ctrl-C: stop the workers now; every finished job is already stored
+        raise
     if failures:
         raise JobsNotSetUp([failures[key] for key in keys if key in failures])
     return store.records(keys)
