@@ -435,3 +435,10 @@ def test_item4_an_interrupted_datagen_run_lists_exactly_the_shards_on_disk(tmp_p
     manifest = json.loads((tmp_path / MANIFEST_NAME).read_text())
     on_disk = sorted(p.name for p in (tmp_path / "shards").glob("*.npz"))
     assert [Path(s["file"]).name for s in manifest["shards"]] == on_disk == ["Box_0_s00.npz", "Box_0_s01.npz"]
+
+
+def test_item6_eval_checks_its_out_folder_before_any_episode(tmp_path, capsys):
+    (tmp_path / "a_file").write_text("")
+    suite = _suite(tmp_path, GHOST_ROW)
+    err = _one_line_error(capsys, _eval(suite, tmp_path / "a_file" / "OUT"))
+    assert "--out" in err and "is a file, not a folder" in err

@@ -118,7 +118,10 @@ def main(argv=None) -> int:
     default_policies = {"sim": "aograsp,rigid,random", "realworld": "aograsp,rigid", "points": "aograsp"}[
         args.protocol
     ]
+    from aograsp_drake.atomic_io import OutputPathError, check_writable_dir
+
     try:
+        check_writable_dir(args.out, "--out")  # before the episodes, whose report it would lose
         specs = parse_policies(
             args.policies or default_policies, args.checkpoint, allow_oracle=args.protocol == "sim"
         )
@@ -145,7 +148,7 @@ def main(argv=None) -> int:
             per_cell = args.scenes_per_cell or (QUICK_REALWORLD_SCENES_PER_CELL if args.quick else None)
             jobs = plan_realworld_jobs(specs, suite_dir=args.suite, scenes_per_cell=per_cell, seed=args.seed)
             function = run_realworld_job
-    except (PolicyError, SimEvalError, RealWorldEvalError) as e:
+    except (PolicyError, SimEvalError, RealWorldEvalError, OutputPathError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     if args.max_jobs is not None:
