@@ -59,9 +59,9 @@ def check_writable_dir(directory: str | os.PathLike, what: str = "output", label
         raise OutputPathError(f"{what} {label}: {existing} is a file, not a folder")
     if not os.access(existing, os.W_OK | os.X_OK):
         raise OutputPathError(f"{what} {label}: folder {existing} is not writable")
-    if existing == directory:
-        # os.access says yes to root even on a read-only mount; a real file creation does not lie.
-        try:
-            tempfile.TemporaryFile(dir=directory).close()
-        except OSError as e:
-            raise OutputPathError(f"{what} {label}: cannot write in {directory}: {e.strerror}") from None
+    # os.access says yes to root even where nothing can be made (read-only mounts, /proc); an
+    # anonymous temporary file (nothing is left behind) does not lie.
+    try:
+        tempfile.TemporaryFile(dir=existing).close()
+    except OSError as e:
+        raise OutputPathError(f"{what} {label}: cannot write in {existing}: {e.strerror}") from None

@@ -442,3 +442,13 @@ def test_item6_eval_checks_its_out_folder_before_any_episode(tmp_path, capsys):
     suite = _suite(tmp_path, GHOST_ROW)
     err = _one_line_error(capsys, _eval(suite, tmp_path / "a_file" / "OUT"))
     assert "--out" in err and "is a file, not a folder" in err
+
+
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux's /proc, where no file can be made")
+def test_item8_datagen_out_where_nothing_can_be_written_is_one_line(capsys, monkeypatch):
+    # As root os.access says yes to every folder; /proc stands for a read-only directory.
+    from aograsp_drake.datagen import __main__ as datagen
+
+    monkeypatch.setattr("aograsp_drake.datagen.run.generate", lambda *_, **__: pytest.fail("work started"))
+    args = ["--instances-per-category", "1", "--out", "/proc/aograsp_out", "--no-progress"]
+    assert "--out /proc/aograsp_out: cannot write in /proc" in _one_line_error(capsys, datagen.main(args))
