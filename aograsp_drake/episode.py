@@ -27,7 +27,7 @@ def run_episode(
         object_model = resolve_scenario_object(scenario)
     except (KeyError, ValueError, FileNotFoundError) as e:
         raise ScenarioError(f"object: {e}") from None
-    _check_joint_names(scenario, object_model)
+    _check_object_model(scenario, object_model)
     diagram = MakeEpisodeDiagram(
         scenario, meshcat=meshcat, object_model=object_model, fixed_proposals=fixed_proposals
     )
@@ -72,9 +72,17 @@ def run_episode(
     }
 
 
-def _check_joint_names(scenario: Scenario, object_model) -> None:
-    """An unknown name in object.joint_positions is a scenario error, found before the diagram
-    is built (the station would raise it from inside MakeEpisodeDiagram)."""
+def _check_object_model(scenario: Scenario, object_model) -> None:
+    """What the station would otherwise find inside MakeEpisodeDiagram (a ValueError, or Drake's
+    `GetFrameByName(): no Frame named 'base'`), as scenario errors before anything is built:
+    the model's root link must be `base` (it is welded to the world), and every name in
+    object.joint_positions must be one of its joints."""
+    base = object_model.metadata.get("base_link", "base") if object_model is not None else "base"
+    if base != "base":
+        raise ScenarioError(
+            f"object: the station welds the model's root link 'base' to the world; {object_model.name}'s "
+            f"root link is {base!r} (rename it 'base')"
+        )
     if not scenario.object.joint_positions:
         return
     if object_model is None:

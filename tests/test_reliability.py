@@ -65,6 +65,19 @@ def test_item5_a_urdf_without_a_base_root_link_fails_at_load(tmp_path):
         load_scenario(_write(tmp_path, "object:\n  model_file: thing.urdf\n"))
 
 
+def test_item5_an_object_named_by_its_urdf_path_without_a_base_link_is_one_line(tmp_path, capsys):
+    from aograsp_drake import run
+
+    (tmp_path / "thing.urdf").write_text(
+        '<?xml version="1.0"?><robot name="r"><link name="body"><collision><geometry>'
+        '<box size="0.3 0.3 0.3"/></geometry></collision></link></robot>'
+    )
+    path = _write(tmp_path, f"object:\n  name: {tmp_path / 'thing.urdf'}\n")
+    assert "thing's root link is 'body'" in _one_line_error(
+        capsys, run.main([str(path), "--duration", "0.01"])
+    )
+
+
 @pytest.mark.parametrize(
     "args, expected",
     [
