@@ -465,3 +465,19 @@ def test_item8_datagen_out_where_nothing_can_be_written_is_one_line(capsys, monk
     monkeypatch.setattr("aograsp_drake.datagen.run.generate", lambda *_, **__: pytest.fail("work started"))
     args = ["--instances-per-category", "1", "--out", "/proc/aograsp_out", "--no-progress"]
     assert "--out /proc/aograsp_out: cannot write in /proc" in _one_line_error(capsys, datagen.main(args))
+
+
+@pytest.mark.parametrize(
+    "scene, expected",
+    [
+        ("object:\n  name: NoSuchObject\n", "object:"),  # a bad object
+        ("object:\n  pose:\n    translation: [0, .nan, 0]\n", "must be finite"),  # an invalid scenario
+    ],
+)
+def test_item1_a_scene_that_cannot_be_set_up_is_named_and_not_stored(tmp_path, capsys, scene, expected):
+    suite, out = _suite(tmp_path, "bad_0,closed,category=Box,Box:100000\n"), tmp_path / "OUT"
+    (suite / "bad_0.yaml").write_text(scene)
+    assert _eval(suite, out) == 2
+    err = capsys.readouterr().err
+    assert "bad_0 (rigid):" in err and expected in err and "Traceback" not in err
+    assert not list((out / "episodes").iterdir()) and not (out / "report.md").exists()
