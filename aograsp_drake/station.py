@@ -40,15 +40,41 @@ def resolve_scenario_object(scenario: Scenario) -> ObjectFiles | None:
     from aograsp_drake.objects.external import load_model
 
     config = scenario.object
+    object_files = None
     try:
         if config.model_file:
             # The library's bring-your-own loader: checks the metadata, or derives it from a URDF.
-            return load_model(config.model_file, config.metadata_file or None)
-        if config.name:
-            return resolve_object(config.name)
+            object_files = load_model(config.model_file, config.metadata_file or None)
+        elif config.name:
+            object_files = resolve_object(config.name)
     except (KeyError, ValueError, FileNotFoundError) as e:
         raise ScenarioError(f"object: {e}") from None
-    return None
+    _check_object_fits(scenario, object_files)
+    return object_files
+
+
+def _check_object_fits(scenario: Scenario, object_model: ObjectFiles | None) -> None:
+    """What the station would otherwise find inside MakeEpisodeDiagram (a ValueError, or Drake's
+    `GetFrameByName(): no Frame named 'base'`), as scenario errors before anything is built:
+    the model's root link must be `base` (it is welded to the world), and every name in
+    object.joint_positions must be one of its joints."""
+    base = object_model.metadata.get("base_link", "base") if object_model is not None else "base"
+    if base != "base":
+        raise ScenarioError(
+            f"object: the station welds the model's root link 'base' to the world; {object_model.name}'s "
+            f"root link is {base!r} (rename it 'base')"
+        )
+    if not scenario.object.joint_positions:
+        return
+    if object_model is None:
+        raise ScenarioError("object.joint_positions: given, but the scenario has no object")
+    joints = [joint["name"] for joint in object_model.metadata.get("joints", [])]
+    unknown = [name for name in scenario.object.joint_positions if name not in joints]
+    if unknown:
+        raise ScenarioError(
+            f"object.joint_positions: {object_model.name} has no joint {', '.join(map(repr, unknown))} "
+            f"(joints: {', '.join(joints) or 'none'})"
+        )
 
 
 def station_contents(scenario: Scenario, object_files: ObjectFiles | None) -> PlantContents:

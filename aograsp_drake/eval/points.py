@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from aograsp_drake.datagen.splits import HELD_OUT_SPLITS
 from aograsp_drake.eval.sim import SimEvalError
+from aograsp_drake.vocabulary import Policy
 
 # The split whose best F-score threshold is the operating point reported for every split.
 CALIBRATION_SPLIT = "val"
@@ -49,7 +50,7 @@ def point_metrics(specs, data_dir, max_clouds: int = 256, batch_size: int = 8) -
         raise SimEvalError(f"--data {data_dir}: no val/test clouds to score")
     records = []
     for spec in specs:
-        if spec.name != "aograsp":
+        if spec.name != Policy.AOGRASP:
             continue  # the baselines' scores are not calibrated probabilities
         model, metadata = load_pointscore_checkpoint(spec.checkpoint, map_location="cpu")
         threshold = float("nan")  # val's best threshold over all its states, then used on every split
