@@ -719,6 +719,445 @@ def _merged_resume_config(saved: dict, requested: TrainConfig, log: Callable[[st
     return TrainConfig(**{key: merged[key] for key in requested_values})
 
 
+def _config_for_run(config: TrainConfig, log: Callable[[str], None]) -> tuple[TrainConfig, dict | None]:
+    """The checked config the run goes on with and, when resuming, its saved train state (whose
+    training settings win over the requested ones)."""
+    if config.mode not in MODES:
+        raise TrainingError(f"mode must be one of {MODES}, got {config.mode!r}")
+    if config.labels not in ("dense", "binary"):
+        raise TrainingError(f"labels must be 'dense' or 'binary', got {config.labels!r}")
+    if not config.resume:
+        return config, None
+    saved_state = _load_train_state(Path(config.out))
+    return _merged_resume_config(saved_state["config"], config, log), saved_state
+
+
+def _open_datasets(
+    config: TrainConfig,
+    train_items: torch.utils.data.Dataset | None,
+    eval_items: dict[str, torch.utils.data.Dataset] | None,
+    log: Callable[[str], None],
+) -> tuple[torch.utils.data.Dataset, dict[str, torch.utils.data.Dataset]]:
+    """The training items and the non-empty held-out splits: those given, or else config.data's."""
+    if train_items is None:
+        if not Path(config.data).is_dir():
+            raise TrainingError(f"--data {config.data}: not a directory")
+        train_items = open_generated_dataset(config.data, "train", config.mode)
+        eval_items = {}
+        for split in EVAL_SPLITS:
+            try:
+                eval_items[split] = open_generated_dataset(config.data, split, config.mode)
+            except (FileNotFoundError, KeyError, ValueError) as error:
+                log(f"no held-out split {split!r} ({type(error).__name__}: {error}); skipped")
+    eval_items = {split: items for split, items in (eval_items or {}).items() if len(items) > 0}
+    if len(train_items) == 0:
+        raise TrainingError(f"the training split of {config.data} is empty")
+    return train_items, eval_items
+
+
+def _progress_bar(console, enabled: bool):
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    return Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TimeRemainingColumn(),
+        TextColumn("{task.fields[status]}"),
+        console=console,
+        disable=not enabled,
+        transient=False,
+    )
+
+
+def _empty_interval() -> dict:
+    """Sums over the steps since the last training row of metrics.csv."""
+    return {"loss": 0.0, "hc": 0.0, "mse": 0.0, "steps": 0, "samples": 0, "seconds": 0.0}
+
+
+class _TrainingRun:
+    """One invocation of `train`: the model, optimizer and scheduler; the position in the data
+    (step, epoch, batch_in_epoch); best.pt's record; the training-loss average; the files of
+    RUN_DIR; and the clocks that make validations and checkpoints due. `train` calls its steps
+    in order; the state lives here so that save_state can write all of it at any step."""
+
+    def __init__(
+        self,
+        config: TrainConfig,
+        train_items: torch.utils.data.Dataset,
+        eval_items: dict[str, torch.utils.data.Dataset],
+        device: torch.device,
+        console,
+        log: Callable[[str], None],
+        step_callback: Callable[[int, dict], None] | None,
+    ):
+        self.config = config
+        self.device = device
+        self.console = console
+        self.log = log
+        self.step_callback = step_callback
+        self.run_dir = Path(config.out)
+        self.train_items = train_items
+        self.train_samples = TrainingSamples(train_items, config, train=True)
+        self.eval_samples = {
+            split: TrainingSamples(items, config, train=False) for split, items in eval_items.items()
+        }
+        self.step, self.epoch, self.batch_in_epoch = 0, 0, 0
+        self.best = {"value": None, "metrics": None, "step": None}
+        self.loss_ema = None
+        self.elapsed_before = 0.0  # seconds spent by the invocations this one resumes
+        self.validated_at = None  # the step of the last validation
+        self.steps_this_run = 0
+        self.interval = _empty_interval()
+        self.speed_samples = self.speed_seconds = 0.0
+        self.speed_reported = False
+        self.plotted_rows = 0
+        self.loss_generator = torch.Generator()
+
+    # -- setting up
+
+    def build_or_resume_model(self, saved_state: dict | None) -> None:
+        config = self.config
+        torch.manual_seed(config.seed)  # reproducible initial weights
+        self.model = PointScoreNet().to(self.device)
+        self.optimizer = torch.optim.Adam(
+            self.model.parameters(), lr=config.lr, weight_decay=config.weight_decay
+        )
+        self.scheduler = torch.optim.lr_scheduler.LambdaLR(
+            self.optimizer, _warmup_lambda(config.warmup_steps)
+        )
+        if saved_state is not None:
+            self._resume_from(saved_state)
+        elif config.init:
+            self._initialise_from(config.init)
+        self.model.train()
+
+    def _resume_from(self, state: dict) -> None:
+        self.model.load_state_dict(state["model"])
+        self.optimizer.load_state_dict(state["optimizer"])
+        self.scheduler.load_state_dict(state["scheduler"])
+        _restore_rng_state(state["rng"], self.device)
+        self.step, self.epoch, self.batch_in_epoch = state["step"], state["epoch"], state["batch_in_epoch"]
+        self.best, self.loss_ema = state["best"], state["loss_ema"]
+        self.elapsed_before = state.get("elapsed_s", 0.0)
+        self.log(
+            f"resumed {self.run_dir} at step {self.step} (epoch {self.epoch}, batch {self.batch_in_epoch})"
+        )
+
+    def _initialise_from(self, init: str) -> None:
+        init_path = _resolve_init(init)
+        initial, init_metadata = load_pointscore_checkpoint(init_path, map_location="cpu")
+        self.model.load_state_dict(initial.state_dict())
+        self.log(f"initialised from {init_path} ({init_metadata['checkpoint_format']} checkpoint)")
+
+    def open_run_dir(self, resumed: bool) -> None:
+        """RUN_DIR with its metrics log (a resumed run's cut back to the restored step) and
+        config.json, the metadata every checkpoint carries."""
+        config = self.config
+        self.run_dir.mkdir(parents=True, exist_ok=True)
+        self.metrics_log = MetricsLog(self.run_dir / METRICS_NAME, self.step if resumed else None)
+        self.static_metadata = {
+            "config": config.to_dict(),
+            "data_manifest_sha256": manifest_sha256(config.data) if Path(config.data).is_dir() else None,
+            "git_commit": git_commit(),
+            "torch": torch.__version__,
+        }
+        (self.run_dir / "config.json").write_text(json.dumps(self.static_metadata, indent=2, sort_keys=True))
+
+    def log_run_plan(self) -> None:
+        config, eval_samples = self.config, self.eval_samples
+        selection = (
+            "val average precision (then top-1)"
+            if config.mode == "finetune" and "val" in eval_samples
+            else ("val L_HC" if "val" in eval_samples else "training-loss average")
+        )
+        self.log(
+            f"{config.mode}: {len(self.train_items)} training items, held out: "
+            f"{', '.join(f'{k} {len(v)}' for k, v in eval_samples.items()) or 'none'}; device {self.device}, "
+            f"{torch.get_num_threads()} threads; best.pt by {selection}"
+        )
+
+    def start(self) -> None:
+        """Starts this invocation's clocks (max_minutes, val_minutes and checkpoint_minutes count
+        from here) and lays out the batches of the current epoch."""
+        self.run_start = time.monotonic()
+        self.last_checkpoint = self.last_validation = time.monotonic()
+        self.weights = sampling_weights(self.train_items, self.config)
+        self.batches = self._batches_of_epoch()
+
+    def _batches_of_epoch(self) -> list[list[int]]:
+        config = self.config
+        return epoch_batches(
+            len(self.train_samples), config.batch_size, config.seed, self.epoch, self.weights
+        )
+
+    @contextlib.contextmanager
+    def progress_shown(self):
+        self.progress = _progress_bar(self.console, self.config.progress)
+        with self.progress:
+            self.progress_task = self.progress.add_task(
+                f"{self.config.mode} epoch {self.epoch}",
+                total=len(self.batches),
+                completed=self.batch_in_epoch,
+                status="",
+            )
+            yield
+
+    # -- the loop
+
+    def stop_reason(self, stop_request: _StopRequest) -> str | None:
+        config = self.config
+        if config.max_steps is not None and self.step >= config.max_steps:
+            return f"max_steps {config.max_steps} reached"
+        if self.epoch >= config.epochs:
+            return f"{config.epochs} epochs done"
+        if config.max_minutes is not None and time.monotonic() - self.run_start >= 60 * config.max_minutes:
+            return f"max_minutes {config.max_minutes} reached"
+        if stop_request.signal_name:
+            return f"stopped by {stop_request.signal_name}"
+        return None
+
+    def train_one_batch(self) -> None:
+        batch, losses, seconds = self.optimizer_step()
+        values = {name: value.item() for name, value in losses.items()}
+        samples = len(batch["points"])
+        self.record_losses(values, samples, seconds)
+        if self.step_callback is not None:
+            self.step_callback(self.step, values)
+        self.steps_this_run += 1
+        self.report_speed_once(samples, seconds, pairs="points_b" in batch)
+        self.progress.update(
+            self.progress_task,
+            advance=1,
+            status=f"loss {values['loss']:.4f}  {samples / seconds:.2f} samples/s",
+        )
+        if self.step % self.config.log_every == 0:
+            self.log_training_row()
+        epoch_done = self.batch_in_epoch >= len(self.batches)
+        if epoch_done:
+            self.begin_next_epoch()
+        self.validate_and_checkpoint_when_due(epoch_done)
+        if epoch_done and self.epoch < self.config.epochs:
+            self.progress.reset(
+                self.progress_task,
+                total=len(self.batches),
+                completed=0,
+                description=f"{self.config.mode} epoch {self.epoch}",
+            )
+
+    def optimizer_step(self) -> tuple[dict, dict[str, torch.Tensor], float]:
+        """Trains on the next batch of the epoch; returns the batch, its losses and the seconds
+        the step took."""
+        self.train_samples.set_epoch(self.epoch)
+        indices = self.batches[self.batch_in_epoch]
+        step_start = time.monotonic()
+        batch = collate_samples([self.train_samples[i] for i in indices])
+        seed = _step_seed(self.config.seed, self.step)
+        torch.manual_seed(seed)  # dropout draws depend on the step only: exact resume
+        self.loss_generator.manual_seed(seed)
+        losses = training_losses(self.model, batch, self.config, self.loss_generator, self.device)
+        self.optimizer.zero_grad(set_to_none=True)
+        losses["loss"].backward()
+        self.optimizer.step()
+        self.scheduler.step()
+        self.step += 1
+        self.batch_in_epoch += 1
+        return batch, losses, time.monotonic() - step_start
+
+    def record_losses(self, values: dict[str, float], samples: int, seconds: float) -> None:
+        self.loss_ema = (
+            values["loss"]
+            if self.loss_ema is None
+            else _LOSS_EMA * self.loss_ema + (1 - _LOSS_EMA) * values["loss"]
+        )
+        interval = self.interval
+        interval["steps"] += 1
+        interval["samples"] += samples
+        interval["seconds"] += seconds
+        for name in ("loss", "hc", "mse"):
+            interval[name] += values.get(name, float("nan"))
+
+    def report_speed_once(self, samples: int, seconds: float, pairs: bool) -> None:
+        """Logs the training speed of this invocation's first steps after the warm-up, once."""
+        if self.speed_reported or self.steps_this_run <= _SPEED_WARMUP_STEPS:
+            return
+        self.speed_samples += samples
+        self.speed_seconds += seconds
+        if self.steps_this_run < _SPEED_WARMUP_STEPS + _SPEED_TIMED_STEPS:
+            return
+        config = self.config
+        rate = self.speed_samples / self.speed_seconds
+        epoch_minutes = len(self.train_samples) / rate / 60
+        self.log(
+            f"measured speed: {rate:.3g} samples/s (forward+backward+Adam, batch {config.batch_size}, "
+            f"{config.num_points} points{', view pairs' if pairs else ''}, {self.device}) "
+            f"-> {epoch_minutes:.1f} min per epoch of {len(self.train_samples)} items"
+        )
+        self.speed_reported = True
+
+    def log_training_row(self) -> None:
+        interval, count = self.interval, self.interval["steps"]
+        row = {
+            "step": self.step,
+            "epoch": self.epoch,
+            "lr": self.scheduler.get_last_lr()[0],
+            "wall_minutes": self._wall_minutes(),
+            "train_loss": interval["loss"] / count,
+            "train_hc": interval["hc"] / count if math.isfinite(interval["hc"]) else None,
+            "train_mse": interval["mse"] / count if math.isfinite(interval["mse"]) else None,
+            "samples_per_s": interval["samples"] / interval["seconds"],
+        }
+        self.metrics_log.append(row)
+        if not self.config.progress or not self.console.is_terminal:
+            self.log(
+                f"step {self.step} epoch {self.epoch}: loss {row['train_loss']:.5f}, "
+                f"{row['samples_per_s']:.2f} samples/s"
+            )
+        self.interval = _empty_interval()
+
+    def begin_next_epoch(self) -> None:
+        self.epoch += 1
+        self.batch_in_epoch = 0
+        self.batches = self._batches_of_epoch()
+
+    def validate_and_checkpoint_when_due(self, epoch_done: bool) -> None:
+        config = self.config
+        due_validation = epoch_done or time.monotonic() - self.last_validation >= 60 * config.val_minutes
+        if due_validation and self.eval_samples:
+            self.validate()
+            self.last_validation = time.monotonic()
+        elif epoch_done and not self.eval_samples:
+            self.consider_best_training_loss()
+        if epoch_done or time.monotonic() - self.last_checkpoint >= 60 * config.checkpoint_minutes:
+            self.save_state("epoch" if epoch_done else "timer")
+            self.last_checkpoint = time.monotonic()
+
+    # -- validation, best.pt and checkpoints
+
+    def validate(self) -> dict:
+        config = self.config
+        row = {"step": self.step, "epoch": self.epoch, "wall_minutes": self._wall_minutes()}
+        results = {}
+        for split, samples in self.eval_samples.items():
+            metrics = evaluate(self.model, samples, config, self.device)
+            results[split] = metrics
+            if config.mode == "pretrain":
+                row[f"{split}_hc"] = metrics["hc"]
+            else:
+                row.update(
+                    {
+                        f"{split}_fscore": metrics["fscore"],
+                        f"{split}_accuracy": metrics["accuracy"],
+                        f"{split}_precision": metrics["precision"],
+                        f"{split}_recall": metrics["recall"],
+                        f"{split}_top1": metrics["top1_positive_rate"],
+                    }
+                )
+            self.log(
+                f"step {self.step} {split}: "
+                + ", ".join(f"{k}={v:.4g}" for k, v in metrics.items() if isinstance(v, float))
+            )
+        self.metrics_log.append(row)
+        # Every validated model stays (a few MB each): a later choice is not bound to best.pt's.
+        save_pointscore_checkpoint(
+            self.model,
+            self.run_dir / VALIDATED_DIR / f"step_{self.step:06d}.pt",
+            self.published_metadata({"validation": _finite_or_none(results)}),
+        )
+        if "val" in results:
+            if config.mode == "pretrain":
+                self.consider_best(results["val"]["hc"], True, results)
+            else:
+                self.consider_best(_finetune_selection_value(results["val"]), False, results)
+        self.validated_at = self.step
+        return results
+
+    def consider_best_training_loss(self) -> None:
+        """With nothing held out, best.pt goes by the training-loss average."""
+        self.consider_best(self.loss_ema, True, {"train_loss_ema": self.loss_ema})
+
+    def consider_best(self, value: float, lower_is_better: bool, metrics: dict | None) -> None:
+        if value is None or not math.isfinite(value):
+            return
+        previous = self.best["value"]
+        if previous is None or (value < previous if lower_is_better else value > previous):
+            self.best.update(value=value, metrics=metrics, step=self.step)
+            save_pointscore_checkpoint(
+                self.model,
+                self.run_dir / BEST_NAME,
+                self.published_metadata({"best": _finite_or_none(dict(self.best))}),
+            )
+
+    def published_metadata(self, extra: dict) -> dict:
+        return {**self.static_metadata, "step": self.step, "epoch": self.epoch, **extra}
+
+    def save_state(self, reason: str) -> None:
+        state = {
+            "format_version": STATE_FORMAT_VERSION,
+            "config": self.config.to_dict(),
+            "model": self.model.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "scheduler": self.scheduler.state_dict(),
+            "rng": _rng_state(self.device),
+            "step": self.step,
+            "epoch": self.epoch,
+            "batch_in_epoch": self.batch_in_epoch,
+            "best": self.best,
+            "loss_ema": self.loss_ema,
+            "elapsed_s": self._elapsed_s(),
+        }
+        _atomic_torch_save(state, self.run_dir / STATE_NAME)
+        save_pointscore_checkpoint(
+            self.model, self.run_dir / LAST_NAME, self.published_metadata({"saved_because": reason})
+        )
+        rows = len(self.metrics_log.rows())
+        if (
+            rows and rows != self.plotted_rows
+        ):  # re-plot only when there is something new (matplotlib is slow)
+            plot_curves(self.run_dir / METRICS_NAME, self.run_dir / CURVES_NAME)
+            self.plotted_rows = rows
+
+    def _elapsed_s(self) -> float:
+        return self.elapsed_before + time.monotonic() - self.run_start
+
+    def _wall_minutes(self) -> float:
+        return round(self._elapsed_s() / 60, 3)
+
+    # -- the end
+
+    def finish(self, stop_reason: str) -> None:
+        if not self.eval_samples and self.best["value"] is None and self.loss_ema is not None:
+            self.consider_best_training_loss()
+        # A run that ends by its limits validates its final weights, so best.pt can be them; one
+        # stopped by a signal saves and exits at once (the resumed run validates later).
+        if (
+            self.eval_samples
+            and self.validated_at != self.step
+            and self.steps_this_run
+            and not stop_reason.startswith("stopped by")
+        ):
+            self.validate()
+        self.save_state(stop_reason)
+
+    def summary(self, stop_reason: str) -> dict:
+        return {
+            "step": self.step,
+            "epoch": self.epoch,
+            "batch_in_epoch": self.batch_in_epoch,
+            "stop_reason": stop_reason,
+            "best": self.best,
+            "run_dir": str(self.run_dir),
+        }
+
+
 def train(
     config: TrainConfig,
     train_items: torch.utils.data.Dataset | None = None,
@@ -735,305 +1174,25 @@ def train(
     after every optimizer step.
     """
     from rich.console import Console
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
 
     console = Console(stderr=True)
     log = log or (lambda message: console.log(message))
-    if config.mode not in MODES:
-        raise TrainingError(f"mode must be one of {MODES}, got {config.mode!r}")
-    if config.labels not in ("dense", "binary"):
-        raise TrainingError(f"labels must be 'dense' or 'binary', got {config.labels!r}")
-    run_dir = Path(config.out)
-    saved_state = None
-    if config.resume:
-        saved_state = _load_train_state(run_dir)
-        config = _merged_resume_config(saved_state["config"], config, log)
+    config, saved_state = _config_for_run(config, log)
     device = _resolve_device(config.device)
     torch.set_num_threads(config.threads or _default_threads())
+    train_items, eval_items = _open_datasets(config, train_items, eval_items, log)
 
-    if train_items is None:
-        if not Path(config.data).is_dir():
-            raise TrainingError(f"--data {config.data}: not a directory")
-        train_items = open_generated_dataset(config.data, "train", config.mode)
-        eval_items = {}
-        for split in EVAL_SPLITS:
-            try:
-                eval_items[split] = open_generated_dataset(config.data, split, config.mode)
-            except (FileNotFoundError, KeyError, ValueError) as error:
-                log(f"no held-out split {split!r} ({type(error).__name__}: {error}); skipped")
-    eval_items = {split: items for split, items in (eval_items or {}).items() if len(items) > 0}
-    if len(train_items) == 0:
-        raise TrainingError(f"the training split of {config.data} is empty")
-    train_samples = TrainingSamples(train_items, config, train=True)
-    eval_samples = {split: TrainingSamples(items, config, train=False) for split, items in eval_items.items()}
-
-    torch.manual_seed(config.seed)  # reproducible initial weights
-    model = PointScoreNet().to(device)
-    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
-    scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, _warmup_lambda(config.warmup_steps))
-    step, epoch, batch_in_epoch = 0, 0, 0
-    best = {"value": None, "metrics": None, "step": None}
-    loss_ema = None
-    elapsed_before = 0.0
-    if saved_state is not None:
-        model.load_state_dict(saved_state["model"])
-        optimizer.load_state_dict(saved_state["optimizer"])
-        scheduler.load_state_dict(saved_state["scheduler"])
-        _restore_rng_state(saved_state["rng"], device)
-        step, epoch, batch_in_epoch = saved_state["step"], saved_state["epoch"], saved_state["batch_in_epoch"]
-        best, loss_ema = saved_state["best"], saved_state["loss_ema"]
-        elapsed_before = saved_state.get("elapsed_s", 0.0)
-        log(f"resumed {run_dir} at step {step} (epoch {epoch}, batch {batch_in_epoch})")
-    elif config.init:
-        init_path = _resolve_init(config.init)
-        initial, init_metadata = load_pointscore_checkpoint(init_path, map_location="cpu")
-        model.load_state_dict(initial.state_dict())
-        log(f"initialised from {init_path} ({init_metadata['checkpoint_format']} checkpoint)")
-    model.train()
-    run_dir.mkdir(parents=True, exist_ok=True)
-    metrics_log = MetricsLog(run_dir / METRICS_NAME, step if saved_state is not None else None)
-    static_metadata = {
-        "config": config.to_dict(),
-        "data_manifest_sha256": manifest_sha256(config.data) if Path(config.data).is_dir() else None,
-        "git_commit": git_commit(),
-        "torch": torch.__version__,
-    }
-    (run_dir / "config.json").write_text(json.dumps(static_metadata, indent=2, sort_keys=True))
-
-    def published_metadata(extra: dict) -> dict:
-        return {**static_metadata, "step": step, "epoch": epoch, **extra}
-
-    plotted_rows = [0]
-
-    def save_state(reason: str) -> None:
-        state = {
-            "format_version": STATE_FORMAT_VERSION,
-            "config": config.to_dict(),
-            "model": model.state_dict(),
-            "optimizer": optimizer.state_dict(),
-            "scheduler": scheduler.state_dict(),
-            "rng": _rng_state(device),
-            "step": step,
-            "epoch": epoch,
-            "batch_in_epoch": batch_in_epoch,
-            "best": best,
-            "loss_ema": loss_ema,
-            "elapsed_s": elapsed_before + time.monotonic() - run_start,
-        }
-        _atomic_torch_save(state, run_dir / STATE_NAME)
-        save_pointscore_checkpoint(model, run_dir / LAST_NAME, published_metadata({"saved_because": reason}))
-        rows = len(metrics_log.rows())
-        if rows and rows != plotted_rows[0]:  # re-plot only when there is something new (matplotlib is slow)
-            plot_curves(run_dir / METRICS_NAME, run_dir / CURVES_NAME)
-            plotted_rows[0] = rows
-
-    def consider_best(value: float, lower_is_better: bool, metrics: dict | None) -> None:
-        if value is None or not math.isfinite(value):
-            return
-        previous = best["value"]
-        if previous is None or (value < previous if lower_is_better else value > previous):
-            best.update(value=value, metrics=metrics, step=step)
-            save_pointscore_checkpoint(
-                model, run_dir / BEST_NAME, published_metadata({"best": _finite_or_none(dict(best))})
-            )
-
-    def validate() -> dict:
-        row = {
-            "step": step,
-            "epoch": epoch,
-            "wall_minutes": round((elapsed_before + time.monotonic() - run_start) / 60, 3),
-        }
-        results = {}
-        for split, samples in eval_samples.items():
-            metrics = evaluate(model, samples, config, device)
-            results[split] = metrics
-            if config.mode == "pretrain":
-                row[f"{split}_hc"] = metrics["hc"]
-            else:
-                row.update(
-                    {
-                        f"{split}_fscore": metrics["fscore"],
-                        f"{split}_accuracy": metrics["accuracy"],
-                        f"{split}_precision": metrics["precision"],
-                        f"{split}_recall": metrics["recall"],
-                        f"{split}_top1": metrics["top1_positive_rate"],
-                    }
-                )
-            log(
-                f"step {step} {split}: "
-                + ", ".join(f"{k}={v:.4g}" for k, v in metrics.items() if isinstance(v, float))
-            )
-        metrics_log.append(row)
-        # Every validated model stays (a few MB each): a later choice is not bound to best.pt's.
-        save_pointscore_checkpoint(
-            model,
-            run_dir / VALIDATED_DIR / f"step_{step:06d}.pt",
-            published_metadata({"validation": _finite_or_none(results)}),
-        )
-        if "val" in results:
-            if config.mode == "pretrain":
-                consider_best(results["val"]["hc"], True, results)
-            else:
-                consider_best(_finetune_selection_value(results["val"]), False, results)
-        validated_at[0] = step
-        return results
-
-    selection = (
-        "val average precision (then top-1)"
-        if config.mode == "finetune" and "val" in eval_samples
-        else ("val L_HC" if "val" in eval_samples else "training-loss average")
-    )
-    log(
-        f"{config.mode}: {len(train_items)} training items, held out: "
-        f"{', '.join(f'{k} {len(v)}' for k, v in eval_samples.items()) or 'none'}; device {device}, "
-        f"{torch.get_num_threads()} threads; best.pt by {selection}"
-    )
-
-    run_start = time.monotonic()
-    last_checkpoint = last_validation = time.monotonic()
-    validated_at = [None]  # the step of the last validation
-    interval = {"loss": 0.0, "hc": 0.0, "mse": 0.0, "steps": 0, "samples": 0, "seconds": 0.0}
-    speed_samples = speed_seconds = 0.0
-    speed_reported = False
-    steps_this_run = 0
-    stop_reason = None
-    weights = sampling_weights(train_items, config)
-    batches = epoch_batches(len(train_samples), config.batch_size, config.seed, epoch, weights)
-    progress = Progress(
-        TextColumn("[bold]{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        TimeRemainingColumn(),
-        TextColumn("{task.fields[status]}"),
-        console=console,
-        disable=not config.progress,
-        transient=False,
-    )
-    loss_generator = torch.Generator()
-    with _StopRequest() as stop_request, progress:
-        task = progress.add_task(
-            f"{config.mode} epoch {epoch}", total=len(batches), completed=batch_in_epoch, status=""
-        )
-        while True:
-            if config.max_steps is not None and step >= config.max_steps:
-                stop_reason = f"max_steps {config.max_steps} reached"
-            elif epoch >= config.epochs:
-                stop_reason = f"{config.epochs} epochs done"
-            elif config.max_minutes is not None and time.monotonic() - run_start >= 60 * config.max_minutes:
-                stop_reason = f"max_minutes {config.max_minutes} reached"
-            elif stop_request.signal_name:
-                stop_reason = f"stopped by {stop_request.signal_name}"
-            if stop_reason:
-                break
-            train_samples.set_epoch(epoch)
-            indices = batches[batch_in_epoch]
-            step_start = time.monotonic()
-            batch = collate_samples([train_samples[i] for i in indices])
-            seed = _step_seed(config.seed, step)
-            torch.manual_seed(seed)  # dropout draws depend on the step only: exact resume
-            loss_generator.manual_seed(seed)
-            losses = training_losses(model, batch, config, loss_generator, device)
-            optimizer.zero_grad(set_to_none=True)
-            losses["loss"].backward()
-            optimizer.step()
-            scheduler.step()
-            step += 1
-            batch_in_epoch += 1
-            seconds = time.monotonic() - step_start
-            values = {name: value.item() for name, value in losses.items()}
-            loss_ema = (
-                values["loss"]
-                if loss_ema is None
-                else _LOSS_EMA * loss_ema + (1 - _LOSS_EMA) * values["loss"]
-            )
-            interval["steps"] += 1
-            interval["samples"] += len(indices)
-            interval["seconds"] += seconds
-            for name in ("loss", "hc", "mse"):
-                interval[name] += values.get(name, float("nan"))
-            if step_callback is not None:
-                step_callback(step, values)
-            steps_this_run += 1
-            if not speed_reported and steps_this_run > _SPEED_WARMUP_STEPS:
-                speed_samples += len(indices)
-                speed_seconds += seconds
-                if steps_this_run >= _SPEED_WARMUP_STEPS + _SPEED_TIMED_STEPS:
-                    rate = speed_samples / speed_seconds
-                    epoch_minutes = len(train_samples) / rate / 60
-                    log(
-                        f"measured speed: {rate:.3g} samples/s (forward+backward+Adam, batch {config.batch_size}, "
-                        f"{config.num_points} points{', view pairs' if 'points_b' in batch else ''}, {device}) "
-                        f"-> {epoch_minutes:.1f} min per epoch of {len(train_samples)} items"
-                    )
-                    speed_reported = True
-            progress.update(
-                task, advance=1, status=f"loss {values['loss']:.4f}  {len(indices) / seconds:.2f} samples/s"
-            )
-            if step % config.log_every == 0:
-                count = interval["steps"]
-                row = {
-                    "step": step,
-                    "epoch": epoch,
-                    "lr": scheduler.get_last_lr()[0],
-                    "wall_minutes": round((elapsed_before + time.monotonic() - run_start) / 60, 3),
-                    "train_loss": interval["loss"] / count,
-                    "train_hc": interval["hc"] / count if math.isfinite(interval["hc"]) else None,
-                    "train_mse": interval["mse"] / count if math.isfinite(interval["mse"]) else None,
-                    "samples_per_s": interval["samples"] / interval["seconds"],
-                }
-                metrics_log.append(row)
-                if not config.progress or not console.is_terminal:
-                    log(
-                        f"step {step} epoch {epoch}: loss {row['train_loss']:.5f}, {row['samples_per_s']:.2f} samples/s"
-                    )
-                interval = {"loss": 0.0, "hc": 0.0, "mse": 0.0, "steps": 0, "samples": 0, "seconds": 0.0}
-            epoch_done = batch_in_epoch >= len(batches)
-            if epoch_done:
-                epoch += 1
-                batch_in_epoch = 0
-                batches = epoch_batches(len(train_samples), config.batch_size, config.seed, epoch, weights)
-            due_validation = epoch_done or time.monotonic() - last_validation >= 60 * config.val_minutes
-            if due_validation and eval_samples:
-                validate()
-                last_validation = time.monotonic()
-            elif epoch_done and not eval_samples:
-                consider_best(loss_ema, True, {"train_loss_ema": loss_ema})
-            if epoch_done or time.monotonic() - last_checkpoint >= 60 * config.checkpoint_minutes:
-                save_state("epoch" if epoch_done else "timer")
-                last_checkpoint = time.monotonic()
-            if epoch_done and epoch < config.epochs:
-                progress.reset(
-                    task, total=len(batches), completed=0, description=f"{config.mode} epoch {epoch}"
-                )
-        if not eval_samples and best["value"] is None and loss_ema is not None:
-            consider_best(loss_ema, True, {"train_loss_ema": loss_ema})
-        # A run that ends by its limits validates its final weights, so best.pt can be them; one
-        # stopped by a signal saves and exits at once (the resumed run validates later).
-        if (
-            eval_samples
-            and validated_at[0] != step
-            and steps_this_run
-            and not stop_reason.startswith("stopped by")
-        ):
-            validate()
-        save_state(stop_reason)
-    log(f"stopped at step {step} (epoch {epoch}): {stop_reason}; checkpoints in {run_dir}")
-    return {
-        "step": step,
-        "epoch": epoch,
-        "batch_in_epoch": batch_in_epoch,
-        "stop_reason": stop_reason,
-        "best": best,
-        "run_dir": str(run_dir),
-    }
+    run = _TrainingRun(config, train_items, eval_items, device, console, log, step_callback)
+    run.build_or_resume_model(saved_state)
+    run.open_run_dir(resumed=saved_state is not None)
+    run.log_run_plan()
+    run.start()
+    with _StopRequest() as stop_request, run.progress_shown():
+        while (stop_reason := run.stop_reason(stop_request)) is None:
+            run.train_one_batch()
+        run.finish(stop_reason)
+    log(f"stopped at step {run.step} (epoch {run.epoch}): {stop_reason}; checkpoints in {run.run_dir}")
+    return run.summary(stop_reason)
 
 
 # ---------------------------------------------------------------------------------------------
