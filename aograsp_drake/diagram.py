@@ -197,6 +197,7 @@ def MakeEpisodeDiagram(
     if parts:
         builder.Connect(station.GetOutputPort(f"{OBJECT}.state"), monitor.GetInputPort("object.state"))
     builder.Connect(planner.GetOutputPort("phase"), monitor.GetInputPort("phase"))
+    builder.Connect(planner.GetOutputPort("attempt"), monitor.GetInputPort("attempt"))
     diagram = builder.Build()
     diagram.set_name("episode")
     return diagram

@@ -11,7 +11,7 @@ from aograsp_drake.diagram import MakeEpisodeDiagram
 from aograsp_drake.plant_assembly import OBJECT, PANDA
 from aograsp_drake.robot_models import PANDA_FLANGE_LINK
 from aograsp_drake.scenario import Scenario
-from aograsp_drake.scoring import score_episode
+from aograsp_drake.scoring import score_attempts
 from aograsp_drake.station import resolve_scenario_object
 from aograsp_drake.vocabulary import Outcome
 
@@ -78,9 +78,11 @@ def _score(diagram, context, scenario: Scenario) -> dict:
     monitor = diagram.GetSubsystemByName("monitor")
     plan = planner.GetOutputPort("plan").Eval(planner.GetMyContextFromRoot(context))
     record = monitor.GetOutputPort("record").Eval(monitor.GetMyContextFromRoot(context))
-    parts = {part.link: part for part in monitor.parts()}
-    joint_type = parts[record.target_part].joint_type if record.target_part in parts else None
-    fields = score_episode(plan.reason, record, joint_type, scenario.task)
+    attempts = list(plan.attempts)
+    if len(attempts) < plan.attempt:  # the episode ran out of time inside an attempt
+        attempts.append((plan.proposal_index, plan.reason))
+    joint_types = {part.link: part.joint_type for part in monitor.parts()}
+    fields = score_attempts(attempts, [*record.previous_attempts, record], joint_types, scenario.task)
     fields["proposals_skipped"] = len(plan.skipped)
     fields["phase_reached"] = plan.phase.name.lower()
     return fields

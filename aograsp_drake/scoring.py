@@ -63,3 +63,33 @@ def score_episode(
     else:
         outcome = Outcome.NOT_ACTUATED
     return {"outcome": str(outcome), "success": outcome == Outcome.SUCCESS, **fields}
+
+
+# Reasons the planner decides on its own: the episode ended before any pull.
+_PLANNER_DECIDED = (Outcome.NO_POINTS, Outcome.NO_FEASIBLE_GRASP, Outcome.MISSED)
+
+
+def score_attempts(attempts: list, records: list, joint_types: dict, task) -> dict:
+    """The outcome fields of an episode of one or more attempts.
+
+    `attempts`: (proposal index, planner reason) per attempt, in order; `records`: the monitor's
+    record of each attempt; `joint_types`: part link -> joint type. A pull the planner gave up
+    on (it guesses `not_actuated` or `slipped` from the arm's own sensing) is scored from the
+    monitor's record, like a pull run to the end. The episode succeeds if an attempt did; its
+    fields are that attempt's, else those of the last attempt that took a proposal; `attempts`
+    lists every attempt's outcome."""
+    scored = []
+    for (proposal_index, reason), record in zip(attempts, records):
+        decided = reason if reason in _PLANNER_DECIDED else ""
+        fields = score_episode(decided, record, joint_types.get(record.target_part), task)
+        scored.append((proposal_index, fields))
+    successes = [i for i, (_, fields) in enumerate(scored) if fields["success"]]
+    executed = [i for i, (index, _) in enumerate(scored) if index >= 0]
+    chosen = successes[0] if successes else (executed[-1] if executed else len(scored) - 1)
+    fields = dict(scored[chosen][1])
+    fields["attempt"] = chosen + 1
+    fields["attempts"] = [
+        {"attempt": i + 1, "proposal_index": int(index), "outcome": f["outcome"]}
+        for i, (index, f) in enumerate(scored)
+    ]
+    return fields

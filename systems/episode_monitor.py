@@ -6,7 +6,8 @@ pads touch when the actuation starts, whether that contact is kept through the a
 (gaps shorter than `max_contact_gap` are forgiven: point contact chatters), how far the target
 joint opened (+q, the object metadata's convention) and how far it closed, contact between the
 robot and the object's fixed parts, and the deepest penetration seen. `aograsp_drake.scoring`
-turns this record into an outcome.
+turns this record into an outcome. With retries (the planner's `attempt` input counts them) each
+attempt gets a fresh record; the ones before stay in `previous_attempts`.
 """
 
 import dataclasses as dc
@@ -46,6 +47,8 @@ class EpisodeRecord:
     max_penetration: float = 0.0
     actuation_started: bool = False
     actuation_finished: bool = False
+    attempt: int = 1
+    previous_attempts: list = dc.field(default_factory=list)  # EpisodeRecords of earlier attempts
 
 
 class EpisodeMonitor(LeafSystem):
@@ -71,6 +74,7 @@ class EpisodeMonitor(LeafSystem):
         nq = len(parts)
         self._object_state = self.DeclareVectorInputPort("object.state", 2 * nq) if nq else None
         self._phase = self.DeclareVectorInputPort("phase", 1)
+        self._attempt = self.DeclareVectorInputPort("attempt", 1)
         self._record_index = self.DeclareAbstractState(AbstractValue.Make(EpisodeRecord()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._update)
         self.DeclareAbstractOutputPort(
@@ -93,6 +97,9 @@ class EpisodeMonitor(LeafSystem):
 
     def _update(self, context, state) -> None:
         record: EpisodeRecord = dc.replace(context.get_abstract_state(self._record_index).get_value())
+        attempt = int(self._attempt.Eval(context)[0])
+        if attempt > record.attempt:
+            record = EpisodeRecord(attempt=attempt, previous_attempts=[*record.previous_attempts, record])
         phase = Phase(int(self._phase.Eval(context)[0]))
         touched, fixed, depth = self._touched(self._contacts.Eval(context))
         record.touched_fixed_parts |= fixed

@@ -9,14 +9,22 @@ Phases (as in the paper's real-robot procedure):
     ACTUATE   for `actuation_duration` s, drive the TCP along the proposal's direction of motion,
               fixed in the gripper frame, compliant in every other direction
     RELEASE   open the gripper
+    RETREAT   (a failed attempt with attempts left) back out along the approach, gripper open
+    RETURN    joint-space minimum-jerk move home, out of the camera's view, then PERCEIVE again
+              with a fresh view: the next attempt takes the best proposal not tried yet
     DONE      hold; the episode ends (the system reports termination)
+An attempt fails when the gripper closes on nothing (`missed`), the pads lose the part during the
+pull (`slipped`: the fingers close up), or the hand has not moved `min_pull_progress` after
+`pull_probe_time` s of pulling (`not_actuated`); the planner sees only the arm's and the
+gripper's own state, never the object's joints. `max_attempts` = 1 is the paper's protocol.
 Every phase has a timeout. The planner keeps its mode in abstract state and changes it in a
 periodic unrestricted update; its outputs are pure functions of state, time and inputs.
 
 Input ports: `grasp_proposals` (list[WorldGraspProposal]), `scores` (np.ndarray, to tell an
 empty cloud from an empty proposal list), `panda.state` (14), `gripper.state` (4).
 Output ports: `command` (TaskSpaceCommand for the OSC), `gripper_command` (pad opening, m),
-`phase` (1), `plan` (PlanState, for scoring and logs).
+`phase` (1), `attempt` (1: the attempt under way, from 1), `plan` (PlanState, for scoring and
+logs).
 """
 
 import dataclasses as dc
@@ -49,6 +57,8 @@ class Phase(enum.IntEnum):
     ACTUATE = 4
     RELEASE = 5
     DONE = 6
+    RETREAT = 7
+    RETURN = 8
 
 
 @dc.dataclass
@@ -71,6 +81,14 @@ class PlannerParams:
     compliant_damping: float = 10.0  # N s/m on the other translational axes.
     rotational_damping: float = 0.5  # N m s/rad: the gripper turns with the part.
     release_time: float = 0.5
+    # Attempts per episode; after a failed one the arm backs out, goes home and perceives again.
+    max_attempts: int = 1
+    retreat_time: float = 1.0
+    # A pull that has not moved the hand this far (m) after this long (s) has not opened anything.
+    pull_probe_time: float = 1.0
+    min_pull_progress: float = 0.02
+    # A new attempt's grasp point is at least this far (m) from the points already tried.
+    retry_min_distance: float = 0.03
     ik_position_tolerance: float = 0.001  # m per axis
     ik_orientation_tolerance_deg: float = 2.0
 
@@ -91,6 +109,14 @@ class PlanState:
     reason: str = ""  # why the plan ended early: an Outcome (no_points, no_feasible_grasp, missed)
     actuation_start: float = -1.0
     actuation_end: float = -1.0
+    attempt: int = 1
+    # The attempts that have ended: (proposal index, Outcome), and the grasp points tried (W).
+    attempts: list = dc.field(default_factory=list)
+    tried_points_W: list = dc.field(default_factory=list)
+    retrying: bool = False  # the attempt failed and another follows
+    p_WG_actuation_start: np.ndarray | None = None
+    X_WRetreatStart: RigidTransform | None = None
+    q_return_start: np.ndarray | None = None
 
 
 def min_jerk(tau: float) -> tuple[float, float]:
@@ -135,6 +161,7 @@ class GraspPlanner(LeafSystem):
             "gripper_command", 1, self._calc_gripper_command, prerequisites_of_calc=plan_ticket
         )
         self.DeclareVectorOutputPort("phase", 1, self._calc_phase, prerequisites_of_calc=plan_ticket)
+        self.DeclareVectorOutputPort("attempt", 1, self._calc_attempt, prerequisites_of_calc=plan_ticket)
         self.DeclareAbstractOutputPort(
             "plan",
             lambda: AbstractValue.Make(PlanState()),
@@ -219,9 +246,20 @@ class GraspPlanner(LeafSystem):
         def go(phase: Phase):
             plan.phase = phase
             plan.phase_start = t
+            if phase == Phase.RETREAT:
+                plan.X_WRetreatStart = self._fk(q)
 
-        if plan.phase == Phase.PERCEIVE and t >= p.perceive_time:
+        def fail_attempt(outcome: Outcome, next_phase: Phase):
+            """Ends the attempt; with attempts left the arm backs out (`next_phase` first)."""
+            plan.reason = outcome
+            plan.attempts.append((plan.proposal_index, outcome))
+            plan.retrying = plan.attempt < p.max_attempts
+            go(next_phase if plan.retrying else Phase.DONE)
+
+        if plan.phase == Phase.PERCEIVE and elapsed >= p.perceive_time:
             self._perceive(context, plan, q)
+            if plan.X_WG is None:
+                plan.attempts.append((-1, plan.reason))
             go(Phase.PREGRASP if plan.X_WG is not None else Phase.DONE)
         elif plan.phase == Phase.PREGRASP and elapsed >= plan.move_time:
             go(Phase.APPROACH)
@@ -233,20 +271,61 @@ class GraspPlanner(LeafSystem):
             stalled = abs(gripper[2]) < p.stall_speed
             if stalled or elapsed >= p.close_timeout:
                 if opening < p.missed_opening:
-                    plan.reason = Outcome.MISSED
-                    go(Phase.DONE)
+                    fail_attempt(Outcome.MISSED, Phase.RETREAT)
                 else:
                     plan.actuation_start = t
+                    plan.p_WG_actuation_start = self._fk(q).translation()
                     go(Phase.ACTUATE)
+        elif (
+            plan.phase == Phase.ACTUATE
+            and plan.attempt < p.max_attempts
+            and (failure := self._pull_failure(context, plan, q, elapsed))
+        ):
+            plan.actuation_end = t
+            fail_attempt(failure, Phase.RELEASE)
         elif plan.phase == Phase.ACTUATE and elapsed >= p.actuation_duration:
             plan.actuation_end = t
             go(Phase.RELEASE)
         elif plan.phase == Phase.RELEASE and elapsed >= p.release_time:
-            go(Phase.DONE)
+            if plan.retrying:
+                go(Phase.RETREAT)
+            else:
+                plan.attempts.append((plan.proposal_index, plan.reason))  # "": executed to the end
+                go(Phase.DONE)
+        elif plan.phase == Phase.RETREAT and elapsed >= p.retreat_time:
+            plan.q_return_start = np.array(q)
+            largest_joint_move = float(np.max(np.abs(self._home - q)))
+            plan.move_time = max(p.min_move_time, largest_joint_move / p.max_joint_speed)
+            go(Phase.RETURN)
+        elif plan.phase == Phase.RETURN and elapsed >= plan.move_time:
+            plan.attempt += 1
+            plan.reason, plan.retrying = "", False
+            plan.X_WG = plan.X_WPregrasp = None
+            plan.actuation_start = plan.actuation_end = -1.0
+            go(Phase.PERCEIVE)
         state.get_mutable_abstract_state(self._state_index).set_value(plan)
         if plan.phase == Phase.DONE:
             return EventStatus.ReachedTermination(self, f"plan done ({plan.reason or 'executed'})")
         return EventStatus.Succeeded()
+
+    def _pull_failure(self, context, plan: PlanState, q: np.ndarray, elapsed: float) -> Outcome | None:
+        """Whether the pull under way has failed, from the robot's own sensing only: the pads
+        closed up (the part slipped out), or the hand has not moved (the part does not give)."""
+        p = self._params
+        gripper = self._gripper_state.Eval(context)
+        if opening_from_travel(gripper[0], gripper[1]) < p.missed_opening:
+            return Outcome.SLIPPED
+        if elapsed >= p.pull_probe_time:
+            progress = np.linalg.norm(self._fk(q).translation() - plan.p_WG_actuation_start)
+            if progress < p.min_pull_progress:
+                return Outcome.NOT_ACTUATED
+        return None
+
+    def _already_tried(self, plan: PlanState, proposal) -> bool:
+        p_W = np.asarray(proposal.X_WG.translation())
+        return any(
+            np.linalg.norm(p_W - tried) < self._params.retry_min_distance for tried in plan.tried_points_W
+        )
 
     def _perceive(self, context, plan: PlanState, q: np.ndarray) -> None:
         scores = self._scores.Eval(context)
@@ -256,6 +335,8 @@ class GraspPlanner(LeafSystem):
             plan.reason = Outcome.NO_POINTS
             return
         for index, proposal in enumerate(proposals):
+            if self._already_tried(plan, proposal):
+                continue
             result = self.plan_grasp(proposal, q)
             if isinstance(result, str):
                 plan.skipped.append((index, result))
@@ -263,6 +344,7 @@ class GraspPlanner(LeafSystem):
             plan.X_WG, plan.direction_G, plan.q_pregrasp, plan.q_grasp = result
             plan.X_WPregrasp = plan.X_WG @ RigidTransform([0.0, 0.0, -self._params.pregrasp_standoff])
             plan.proposal_index = index
+            plan.tried_points_W.append(np.asarray(proposal.X_WG.translation()))
             largest_joint_move = float(np.max(np.abs(plan.q_pregrasp - q)))
             plan.move_time = max(
                 self._params.min_move_time, largest_joint_move / self._params.max_joint_speed
@@ -282,6 +364,9 @@ class GraspPlanner(LeafSystem):
 
     def _calc_phase(self, context, output: BasicVector) -> None:
         output.SetFromVector([float(self._plan(context).phase)])
+
+    def _calc_attempt(self, context, output: BasicVector) -> None:
+        output.SetFromVector([float(self._plan(context).attempt)])
 
     def _calc_gripper_command(self, context, output: BasicVector) -> None:
         phase = self._plan(context).phase
@@ -308,6 +393,19 @@ class GraspPlanner(LeafSystem):
             command = TaskSpaceCommand(X_WD=plan.X_WG, posture=plan.q_grasp)
         elif plan.phase in (Phase.ACTUATE, Phase.RELEASE) and plan.X_WG is not None:
             command = self._pull_command(q_now, plan, pulling=plan.phase == Phase.ACTUATE)
+        elif plan.phase == Phase.RETREAT and plan.X_WRetreatStart is not None:
+            # Straight back out along the approach axis, the pads open.
+            s, ds = min_jerk(elapsed / p.retreat_time)
+            X_WStart = plan.X_WRetreatStart
+            back_W = -p.pregrasp_standoff * X_WStart.rotation().col(2)
+            X_WD = RigidTransform(X_WStart.rotation(), X_WStart.translation() + s * back_W)
+            V_WD = np.concatenate([np.zeros(3), ds / p.retreat_time * back_W])
+            command = TaskSpaceCommand(X_WD=X_WD, V_WD=V_WD, posture=q_now)
+        elif plan.phase == Phase.RETURN:
+            s, ds = min_jerk(elapsed / plan.move_time)
+            q = plan.q_return_start + s * (self._home - plan.q_return_start)
+            qdot = ds / plan.move_time * (self._home - plan.q_return_start)
+            command = TaskSpaceCommand(X_WD=self._fk(q), V_WD=self._tcp_velocity(q, qdot), posture=q)
         else:
             hold = self._home if plan.phase == Phase.PERCEIVE else q_now
             command = TaskSpaceCommand(X_WD=self._fk(hold), posture=hold)

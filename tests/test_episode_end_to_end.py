@@ -93,3 +93,35 @@ def test_an_open_door_pushed_shut_is_closed_instead_not_success():
         10.0
     )
     assert summary["object_joint_displacement"][0] < 0.0
+
+
+def test_a_missed_first_attempt_is_retried_with_the_next_proposal():
+    """planner.max_attempts = 2: the first scripted grasp closes on air 8 cm in front of the
+    handle (missed), the arm backs out, goes home, perceives again and takes the handle grasp,
+    which opens the door. Both attempts are in the summary."""
+    name = "cabinet_cylindrical_hinge_left"
+    scenario = _scenario(name)
+    scenario.planner.max_attempts = 2
+    scenario.simulation_duration = 25.0
+    X_OG = _handle_grasp(name)
+    in_front = RigidTransform(X_OG.rotation(), X_OG.translation() - 0.08 * X_OG.rotation().col(2))
+    summary = run_episode(
+        scenario, fixed_proposals=[_proposal(scenario, in_front), _proposal(scenario, X_OG)]
+    )
+    assert summary["outcome"] == Outcome.SUCCESS and summary["attempt"] == 2, summary
+    assert [a["outcome"] for a in summary["attempts"]] == [Outcome.MISSED, Outcome.SUCCESS]
+    assert [a["proposal_index"] for a in summary["attempts"]] == [0, 1]
+
+
+def test_one_attempt_is_the_papers_protocol():
+    """The default (max_attempts = 1): the same missed first grasp ends the episode."""
+    name = "cabinet_cylindrical_hinge_left"
+    scenario = _scenario(name)
+    X_OG = _handle_grasp(name)
+    in_front = RigidTransform(X_OG.rotation(), X_OG.translation() - 0.08 * X_OG.rotation().col(2))
+    summary = run_episode(
+        scenario, fixed_proposals=[_proposal(scenario, in_front), _proposal(scenario, X_OG)]
+    )
+    assert summary["outcome"] == Outcome.MISSED and summary["attempts"] == [
+        {"attempt": 1, "proposal_index": 0, "outcome": Outcome.MISSED}
+    ]

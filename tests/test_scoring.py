@@ -48,3 +48,25 @@ def test_only_opening_is_success(joint_type, opening, closing, contact_at_end, e
 def test_a_plan_reason_decides_the_outcome():
     fields = score_episode(Outcome.MISSED, _Record(max_target_opening=1.0), "revolute", TaskConfig())
     assert fields["outcome"] == Outcome.MISSED and not fields["success"]
+
+
+def test_attempts_are_scored_each_and_the_episode_by_its_best():
+    from aograsp_drake.scoring import score_attempts
+
+    missed = _Record(target_part="", actuation_started=False)
+    # The planner gave up on this pull (it guessed not_actuated), but the door did open: the
+    # monitor's record, not the planner's guess, scores a pull.
+    opened = _Record(max_target_opening=math.radians(15.0))
+    fields = score_attempts(
+        [(0, Outcome.MISSED), (3, Outcome.NOT_ACTUATED)],
+        [missed, opened],
+        {"door_0": "revolute"},
+        TaskConfig(),
+    )
+    assert fields["outcome"] == Outcome.SUCCESS and fields["attempt"] == 2
+    assert [a["outcome"] for a in fields["attempts"]] == [Outcome.MISSED, Outcome.SUCCESS]
+    # No success: the last attempt that took a proposal speaks for the episode.
+    fields = score_attempts(
+        [(0, Outcome.MISSED), (-1, Outcome.NO_FEASIBLE_GRASP)], [missed, _Record()], {}, TaskConfig()
+    )
+    assert fields["outcome"] == Outcome.MISSED and fields["attempt"] == 1
