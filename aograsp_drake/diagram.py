@@ -173,6 +173,9 @@ def MakeEpisodeDiagram(
     builder.Connect(scores_port, planner.GetInputPort("scores"))
     builder.Connect(station.GetOutputPort(f"{PANDA}.state"), planner.GetInputPort("panda.state"))
     builder.Connect(station.GetOutputPort(f"{GRIPPER}.state"), planner.GetInputPort("gripper.state"))
+    builder.Connect(
+        station.GetOutputPort(f"{PANDA}.external_torque"), planner.GetInputPort("panda.external_torque")
+    )
     builder.Connect(planner.GetOutputPort("gripper_command"), station.GetInputPort(f"{GRIPPER}.command"))
 
     osc = builder.AddSystem(OperationalSpaceController(controller_plant, home, params=scenario.controller))

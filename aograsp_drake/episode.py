@@ -84,6 +84,7 @@ def _score(diagram, context, scenario: Scenario) -> dict:
     joint_types = {part.link: part.joint_type for part in monitor.parts()}
     fields = score_attempts(attempts, [*record.previous_attempts, record], joint_types, scenario.task)
     fields["proposals_skipped"] = len(plan.skipped)
+    fields["guarded_stops"] = plan.guarded_stops
     fields["phase_reached"] = plan.phase.name.lower()
     return fields
 

@@ -5,7 +5,8 @@ are exported with `{instance}.{port}` names:
 inputs   `panda.torque` (7 joint torques, N m), `gripper.command` (pad opening, m: 0 closes
          with the configured grip force, 0.085 opens fully), `applied_spatial_force`
          (optional external wrenches, e.g. for tests)
-outputs  `panda.state` (q, v: 14), `gripper.state` (both fingers' travel and rates: 4),
+outputs  `panda.state` (q, v: 14), `panda.external_torque` (7, N m: the contact forces' joint
+         torques), `gripper.state` (both fingers' travel and rates: 4),
          `object.state`, `contact_results`, `body_poses`, `query_object`, and per camera
          `{name}.depth_image` (ImageDepth32F), `{name}.label_image` (ImageLabel16I),
          `{name}.rgb_image`, `{name}.body_pose_in_world` (X_WB of the camera body).
@@ -123,6 +124,8 @@ def MakeStation(
     gripper = plant.GetModelInstanceByName(GRIPPER)
     builder.ExportInput(plant.get_actuation_input_port(panda), f"{PANDA}.torque")
     builder.ExportOutput(plant.get_state_output_port(panda), f"{PANDA}.state")
+    # What the Franka's joint torque sensors report as external torque (contact only, N m).
+    builder.ExportOutput(plant.get_generalized_contact_forces_output_port(panda), f"{PANDA}.external_torque")
     driver = builder.AddSystem(GripperDriver())
     driver.set_name("gripper_driver")
     builder.Connect(driver.get_output_port(), plant.get_desired_state_input_port(gripper))

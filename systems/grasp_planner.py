@@ -4,7 +4,10 @@ Phases (as in the paper's real-robot procedure):
     PERCEIVE  read the proposals once (this is when the camera renders and the scorer runs),
               take the first one whose pre-grasp and grasp poses both have an IK solution
     PREGRASP  joint-space minimum-jerk move to the pre-grasp pose (standoff back along the approach)
-    APPROACH  straight task-space line along the approach axis to the grasp pose
+    APPROACH  straight task-space line along the approach axis to the grasp pose; guarded (with
+              `guard_force` > 0): the hand wrench that the arm's external joint torques imply
+              (what a Franka's joint torque sensors give) stops the approach on first contact,
+              and the gripper closes where it stopped instead of pushing the part away
     CLOSE     close the gripper until the fingers stall (or a timeout)
     ACTUATE   for `actuation_duration` s, drive the TCP along the proposal's direction of motion,
               fixed in the gripper frame, compliant in every other direction
@@ -21,7 +24,8 @@ Every phase has a timeout. The planner keeps its mode in abstract state and chan
 periodic unrestricted update; its outputs are pure functions of state, time and inputs.
 
 Input ports: `grasp_proposals` (list[WorldGraspProposal]), `scores` (np.ndarray, to tell an
-empty cloud from an empty proposal list), `panda.state` (14), `gripper.state` (4).
+empty cloud from an empty proposal list), `panda.state` (14), `gripper.state` (4),
+`panda.external_torque` (7, N m: read only by the guarded approach).
 Output ports: `command` (TaskSpaceCommand for the OSC), `gripper_command` (pad opening, m),
 `phase` (1), `attempt` (1: the attempt under way, from 1), `plan` (PlanState, for scoring and
 logs).
@@ -71,6 +75,8 @@ class PlannerParams:
     min_move_time: float = 1.5
     max_joint_speed: float = 0.8  # rad/s, average, sets the pre-grasp move's duration.
     approach_time: float = 1.2
+    # Guarded approach: stop once the external force at the hand exceeds this (N); 0: unguarded.
+    guard_force: float = 0.0
     close_min_time: float = 0.4
     close_timeout: float = 1.5
     stall_speed: float = 0.002  # m/s of finger travel: closed on something (or nothing).
@@ -114,6 +120,8 @@ class PlanState:
     attempts: list = dc.field(default_factory=list)
     tried_points_W: list = dc.field(default_factory=list)
     retrying: bool = False  # the attempt failed and another follows
+    X_WGuardedStop: RigidTransform | None = None  # where a guarded approach stopped
+    guarded_stops: int = 0
     p_WG_actuation_start: np.ndarray | None = None
     X_WRetreatStart: RigidTransform | None = None
     q_return_start: np.ndarray | None = None
@@ -150,6 +158,7 @@ class GraspPlanner(LeafSystem):
         self._scores = self.DeclareAbstractInputPort("scores", AbstractValue.Make(np.zeros(0)))
         self._arm_state = self.DeclareVectorInputPort("panda.state", 14)
         self._gripper_state = self.DeclareVectorInputPort("gripper.state", 4)
+        self._external_torque = self.DeclareVectorInputPort("panda.external_torque", 7)
         self._state_index = self.DeclareAbstractState(AbstractValue.Make(PlanState()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(params.update_period, 0.0, self._update)
         self.DeclareAbstractOutputPort(
@@ -263,6 +272,14 @@ class GraspPlanner(LeafSystem):
             go(Phase.PREGRASP if plan.X_WG is not None else Phase.DONE)
         elif plan.phase == Phase.PREGRASP and elapsed >= plan.move_time:
             go(Phase.APPROACH)
+        elif (
+            plan.phase == Phase.APPROACH
+            and p.guard_force > 0
+            and self._contact_force(context, q) > p.guard_force
+        ):
+            plan.X_WGuardedStop = self._fk(q)
+            plan.guarded_stops += 1
+            go(Phase.CLOSE)
         elif plan.phase == Phase.APPROACH and elapsed >= p.approach_time:
             go(Phase.CLOSE)
         elif plan.phase == Phase.CLOSE and elapsed >= p.close_min_time:
@@ -300,7 +317,7 @@ class GraspPlanner(LeafSystem):
         elif plan.phase == Phase.RETURN and elapsed >= plan.move_time:
             plan.attempt += 1
             plan.reason, plan.retrying = "", False
-            plan.X_WG = plan.X_WPregrasp = None
+            plan.X_WG = plan.X_WPregrasp = plan.X_WGuardedStop = None
             plan.actuation_start = plan.actuation_end = -1.0
             go(Phase.PERCEIVE)
         state.get_mutable_abstract_state(self._state_index).set_value(plan)
@@ -320,6 +337,17 @@ class GraspPlanner(LeafSystem):
             if progress < p.min_pull_progress:
                 return Outcome.NOT_ACTUATED
         return None
+
+    def _contact_force(self, context, q: np.ndarray) -> float:
+        """|f| of the hand wrench that explains the arm's external joint torques, τ_ext = Jᵀ F
+        (least squares: the Panda is redundant)."""
+        tau_external = self._external_torque.Eval(context)
+        self._plant.SetPositions(self._context, q)
+        J = self._plant.CalcJacobianSpatialVelocity(
+            self._context, JacobianWrtVariable.kV, self._tcp, np.zeros(3), self._world, self._world
+        )
+        F_W = np.linalg.lstsq(J.T, tau_external, rcond=None)[0]
+        return float(np.linalg.norm(F_W[3:]))
 
     def _already_tried(self, plan: PlanState, proposal) -> bool:
         p_W = np.asarray(proposal.X_WG.translation())
@@ -390,7 +418,8 @@ class GraspPlanner(LeafSystem):
             posture = plan.q_pregrasp + s * (plan.q_grasp - plan.q_pregrasp)
             command = TaskSpaceCommand(X_WD=X_WD, V_WD=V_WD, posture=posture)
         elif plan.phase in (Phase.CLOSE,) and plan.X_WG is not None:
-            command = TaskSpaceCommand(X_WD=plan.X_WG, posture=plan.q_grasp)
+            X_WD = plan.X_WGuardedStop if plan.X_WGuardedStop is not None else plan.X_WG
+            command = TaskSpaceCommand(X_WD=X_WD, posture=plan.q_grasp)
         elif plan.phase in (Phase.ACTUATE, Phase.RELEASE) and plan.X_WG is not None:
             command = self._pull_command(q_now, plan, pulling=plan.phase == Phase.ACTUATE)
         elif plan.phase == Phase.RETREAT and plan.X_WRetreatStart is not None:
