@@ -25,7 +25,7 @@ PLATE_SDF = f"""<?xml version="1.0"?>
   </link>
   <joint name="slide" type="prismatic"><parent>base</parent><child>plate</child>
     <axis><xyz>1 0 0</xyz><limit><lower>-0.3</lower><upper>0.3</upper></limit>
-    <dynamics><damping>50.0</damping></dynamics></axis></joint>
+    <dynamics><damping>100.0</damping></dynamics></axis></joint>
 </model></sdf>
 """
 
