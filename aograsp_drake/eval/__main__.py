@@ -73,6 +73,14 @@ def _parser() -> argparse.ArgumentParser:
         help="realworld: a directory of scene YAMLs with its suite.csv (default: the real-world-style "
         "suite; scenarios/procedural_val is the development suite)",
     )
+    parser.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="realworld: override a field of every scene, e.g. --set planner.max_attempts=3 (repeatable)",
+    )
     parser.add_argument("--max-jobs", type=int, help="run only the first N planned jobs (smoke tests)")
     parser.add_argument(
         "--replays",
@@ -149,7 +157,13 @@ def main(argv=None) -> int:
             function = run_sim_job
         else:
             per_cell = args.scenes_per_cell or (QUICK_REALWORLD_SCENES_PER_CELL if args.quick else None)
-            jobs = plan_realworld_jobs(specs, suite_dir=args.suite, scenes_per_cell=per_cell, seed=args.seed)
+            jobs = plan_realworld_jobs(
+                specs,
+                suite_dir=args.suite,
+                scenes_per_cell=per_cell,
+                seed=args.seed,
+                overrides=args.overrides,
+            )
             function = run_realworld_job
     except (PolicyError, SimEvalError, RealWorldEvalError, OutputPathError) as e:
         print(f"error: {e}", file=sys.stderr)
@@ -196,6 +210,8 @@ def main(argv=None) -> int:
         title = "Simulation protocol"
     else:
         title = "Real-world-style suite" if paper_suite else f"Arm suite {args.suite.name}"
+        if args.overrides:
+            title += f" ({', '.join(args.overrides)})"
     markdown, table_csv = build_report(
         args.protocol,
         records,

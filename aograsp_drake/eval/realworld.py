@@ -65,10 +65,17 @@ def _scene_path(job: dict) -> Path:
 
 
 def plan_realworld_jobs(
-    specs: list[PolicySpec], suite_dir: Path = SUITE_DIR, scenes_per_cell: int | None = None, seed: int = 0
+    specs: list[PolicySpec],
+    suite_dir: Path = SUITE_DIR,
+    scenes_per_cell: int | None = None,
+    seed: int = 0,
+    overrides: list[str] | None = None,
 ) -> list[dict]:
     """One job per scene and policy; `scenes_per_cell` keeps the first scenes of each cell
-    (`--quick`)."""
+    (`--quick`); `overrides` (`--set KEY=VALUE` of every scene, e.g. planner.max_attempts=3)
+    are part of each job, so results under other settings are never reused."""
+    if overrides:
+        _check_overrides(suite_dir, overrides)
     rows, taken = [], {}
     for row in load_suite(suite_dir):
         cell = (row["state"], row["cell"])
@@ -85,18 +92,30 @@ def plan_realworld_jobs(
             object=row["object"],
             policy=spec.to_dict(),
             seed=seed,
-            proposal_ranking=RANKING,
-        )  # the runner's ranking: a change re-runs the episodes
+            proposal_ranking=RANKING,  # the runner's ranking: a change re-runs the episodes
+            **({"overrides": list(overrides)} if overrides else {}),
+        )
         for row in rows
         for spec in specs
     ]
+
+
+def _check_overrides(suite_dir: Path, overrides: list[str]) -> None:
+    """A bad --set is one error before any episode (checked on the suite's first scene)."""
+    from aograsp_drake.scenario import ScenarioError, load_scenario
+
+    first = load_suite(suite_dir)[0]["name"]
+    try:
+        load_scenario(Path(suite_dir) / f"{first}.yaml", overrides)
+    except ScenarioError as e:
+        raise RealWorldEvalError(str(e)) from None
 
 
 def episode_scenario(job: dict):
     from aograsp_drake.scenario import load_scenario
 
     spec = job["policy"]
-    overrides = [f"policy.name={spec['name']}"]
+    overrides = [*job.get("overrides", []), f"policy.name={spec['name']}"]
     if spec["checkpoint"]:
         overrides.append(f"policy.checkpoint={spec['checkpoint']}")
     scenario = load_scenario(_scene_path(job), overrides)
@@ -141,6 +160,10 @@ def run_realworld_job(job: dict, meshcat=None) -> list[dict]:
         "wall_time",
         "realtime_factor",
         "proposals_skipped",
+        "joint_closing",
+        "attempt",
+        "attempts",
+        "guarded_stops",
     )
     return [dict(record, **{k: summary[k] for k in keep if k in summary})]
 
