@@ -359,3 +359,25 @@ def test_realworld_overrides_are_part_of_each_job_and_checked_up_front():
     assert scenario.policy.name == "rigid"
     with pytest.raises(RealWorldEvalError, match="planner.max_attempt"):
         plan_realworld_jobs(specs, suite_dir=suite, overrides=["planner.max_attempt=3"])
+
+
+def test_realworld_report_says_where_failed_episodes_ended():
+    def record(outcome, guarded_stops=0):
+        return dict(
+            protocol="realworld",
+            scene="s",
+            state="closed",
+            cell="handle=cylindrical",
+            object="o",
+            policy="rigid",
+            success=outcome == "success",
+            outcome=outcome,
+            guarded_stops=guarded_stops,
+        )
+
+    records = [record("success"), record("missed", 1), record("missed"), record("no_feasible_grasp")]
+    records += [record("closed_instead"), record("slipped", 1)]
+    markdown, _ = build_report("realworld", records, "t", paper_suite=False)
+    section = markdown.split("## Where the failed episodes ended")[1]
+    # planning 1, close 2, pull 2, other 0; 2 of the failures stopped on contact.
+    assert "| rigid | 1 | 2 | 2 | 0 | 2 |" in section
