@@ -1,6 +1,8 @@
 """PointScoreNet: size, shapes, determinism, and equality with a literal transcription of the
 authors' forward pass (NCHW modules, brute-force index ops)."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import torch
@@ -9,6 +11,7 @@ from torch.nn import functional as F
 
 from aograsp_drake.learning.pointscore_net import PointScoreNet
 from aograsp_drake.learning.preprocess import prepare_cloud, reference_permutation, score_cloud
+from aograsp_drake.learning.scorer import AOGraspNetworkScorer
 
 # 0.98 M, counted by hand from the spec's layer tables (SA 352,512; FP 593,792; fc 16,640; head 16,641).
 EXPECTED_PARAMETERS = 979_585
@@ -184,3 +187,37 @@ def test_prepare_cloud_centres_in_float64_and_validates():
         prepare_cloud(np.array([[0.0, 0.0, np.nan]]))
     with pytest.raises(ValueError, match=r"\(N, 3\)"):
         prepare_cloud(np.zeros((4, 2)))
+
+
+REFERENCE_SCORES = Path(__file__).parent / "data" / "pointscore_reference_scores.npz"
+
+
+def reference_logits(model: PointScoreNet, points: np.ndarray, shuffle: bool) -> np.ndarray:
+    """The head's pre-sigmoid output per input point: the shipped weights score these boxes
+    ~1e-3, where an absolute score tolerance says little, so the logits are compared too."""
+    prepared = prepare_cloud(points, shuffle_like_reference=shuffle)
+    head = model.point_score
+    with torch.inference_mode():
+        features = model.point_features(torch.from_numpy(prepared.points)[None])
+        logits = head.mlp2(F.leaky_relu(head.mlp1(features), negative_slope=0.01))[0, :, 0]
+    return prepared.to_input_order(logits.numpy())
+
+
+def test_shipped_weights_reproduce_stored_scores():
+    """Scores of the shipped weights on three 4096-point clouds (the last in the authors' shuffled
+    order), stored from the implementation before the speed work of issue 20 (commit 5099bf8):
+    any change to sampling, grouping or the layers' arithmetic beyond float rounding shows here,
+    at batch 1 and batched."""
+    reference = np.load(REFERENCE_SCORES)
+    model = AOGraspNetworkScorer.from_checkpoint(None).model
+    clouds = [object_like_cloud(4096, seed) for seed in range(3)]
+    shuffles = (False, False, True)
+    for cloud, shuffle, scores, logits in zip(clouds, shuffles, reference["scores"], reference["logits"]):
+        np.testing.assert_allclose(
+            score_cloud(model, cloud, shuffle_like_reference=shuffle), scores, atol=1e-5, rtol=0
+        )
+        np.testing.assert_allclose(reference_logits(model, cloud, shuffle), logits, atol=1e-4, rtol=0)
+    batch = torch.from_numpy(np.stack([prepare_cloud(cloud).points for cloud in clouds[:2]]))
+    with torch.inference_mode():
+        batched = model(batch).numpy()
+    np.testing.assert_allclose(batched, reference["scores"][:2], atol=1e-5, rtol=0)
