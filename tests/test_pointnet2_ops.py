@@ -92,6 +92,14 @@ def test_fps_full_size_cloud_and_batch():
     assert chosen[0, 0] == 0 and len(set(chosen[0])) == 1024
 
 
+def test_fps_full_size_grid_cloud_with_ties_and_duplicates():
+    # 1331 distinct grid positions for 4096 points: exact ties at every step across the spatial
+    # buckets of the compiled sampler, and picks beyond the distinct points (all repeats).
+    points = (np.random.default_rng(8).integers(-5, 6, size=(4096, 3)) * 0.1).astype(np.float32)
+    chosen = ops.farthest_point_sample(torch.from_numpy(points)[None], 1500)[0].numpy()
+    np.testing.assert_array_equal(chosen, fps_reference(points, 1500))
+
+
 @SETTINGS
 @given(
     points=clouds(),
@@ -205,3 +213,31 @@ def test_combined_queries_on_a_level0_like_cloud():
     expected_dist, expected_idx = three_nn_reference(points, centres)
     np.testing.assert_array_equal(nn_idx[0].numpy(), expected_idx)
     np.testing.assert_allclose(dist[0].numpy(), expected_dist, rtol=1e-6, atol=1e-7)
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_level_geometries_match_references_per_cloud(threads):
+    # With 2 threads the compiled path splits the batch over a thread pool; the rules are per cloud.
+    rng = np.random.default_rng(9)
+    clouds = rng.normal(scale=0.2, size=(3, 600, 3)).astype(np.float32)
+    previous = torch.get_num_threads()
+    torch.set_num_threads(threads)
+    try:
+        levels = ops.level_geometries(torch.from_numpy(clouds), (128, 32), (0.1, 0.2), (16, 8))
+    finally:
+        torch.set_num_threads(previous)
+    for b, cloud in enumerate(clouds):
+        points = cloud
+        for (level_points, centres, neighbour_idx, nn_dist, nn_idx), npoint, radius, nsample in zip(
+            levels, (128, 32), (0.1, 0.2), (16, 8)
+        ):
+            np.testing.assert_array_equal(level_points[b].numpy(), points)
+            expected_centres = points[fps_reference(points, npoint)]
+            np.testing.assert_array_equal(centres[b].numpy(), expected_centres)
+            np.testing.assert_array_equal(
+                neighbour_idx[b].numpy(), ball_query_reference(points, expected_centres, radius, nsample)
+            )
+            expected_dist, expected_idx = three_nn_reference(points, expected_centres)
+            np.testing.assert_array_equal(nn_idx[b].numpy(), expected_idx)
+            np.testing.assert_allclose(nn_dist[b].numpy(), expected_dist, rtol=1e-6, atol=1e-7)
+            points = expected_centres

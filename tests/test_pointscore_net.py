@@ -144,6 +144,29 @@ def test_batch_equals_single_clouds():
             torch.testing.assert_close(together[b], model(clouds[b : b + 1])[0], rtol=1e-5, atol=1e-6)
 
 
+def test_batch_over_two_threads_equals_one_thread_and_keeps_grad_mode():
+    # With 2 torch threads an inference batch runs as groups of clouds on a thread pool.
+    model = PointScoreNet().eval()
+    randomise_batch_norms(model)
+    clouds = torch.cat([centred_tensor(object_like_cloud(1100, seed=s)) for s in (8, 9, 10)])
+    with torch.inference_mode():
+        one_thread = model(clouds)
+    torch.set_num_threads(2)
+    try:
+        with torch.inference_mode():
+            two_threads = model(clouds)
+            from_features = model.scores_from_features(model.point_features(clouds))
+        with torch.no_grad():
+            no_grad = model(clouds)
+        assert torch.get_num_threads() == 2  # restored
+    finally:
+        torch.set_num_threads(1)
+    assert two_threads.is_inference() and not no_grad.requires_grad and not no_grad.is_inference()
+    torch.testing.assert_close(two_threads, one_thread, rtol=1e-5, atol=1e-6)
+    torch.testing.assert_close(no_grad, one_thread, rtol=1e-5, atol=1e-6)
+    torch.testing.assert_close(from_features, one_thread, rtol=1e-5, atol=1e-6)
+
+
 def test_score_cloud_is_deterministic_and_in_input_order():
     model = PointScoreNet()
     randomise_batch_norms(model)

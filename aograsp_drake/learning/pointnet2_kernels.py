@@ -35,27 +35,93 @@ _BLOCK = 256  # points per distance block in the ball query (the scan may stop a
 if AVAILABLE:
 
     @njit(cache=True, nogil=True)
+    def _bucket_order(x: np.ndarray, y: np.ndarray, z: np.ndarray, cells_per_axis: int):
+        """Points grouped by the cell of a cells_per_axis³ grid over their bounding box:
+        (order (N,) int64, bucket starts (K + 1,) int64) for the K non-empty cells. Stable, so
+        within a bucket the points keep ascending index order."""
+        n = len(x)
+        lo = np.array([x.min(), y.min(), z.min()], dtype=np.float64)
+        extent = np.array([x.max(), y.max(), z.max()], dtype=np.float64) - lo
+        cell = np.zeros(n, dtype=np.int64)
+        for axis, values in enumerate((x, y, z)):
+            scale = cells_per_axis / extent[axis] if extent[axis] > 0 else 0.0
+            for k in range(n):
+                c = min(int((values[k] - lo[axis]) * scale), cells_per_axis - 1)
+                cell[k] = cell[k] * cells_per_axis + c
+        order = np.argsort(cell, kind="mergesort")
+        starts = [0]
+        for k in range(1, n):
+            if cell[order[k]] != cell[order[k - 1]]:
+                starts.append(k)
+        starts.append(n)
+        return order, np.array(starts, dtype=np.int64)
+
+    @njit(cache=True, nogil=True)
+    def _farthest_point_sample_one(x: np.ndarray, y: np.ndarray, z: np.ndarray, chosen: np.ndarray) -> None:
+        """FPS of one cloud into chosen (npoint,), exactly the plain loop's picks, touching only
+        the points whose running minimum can change.
+
+        The points are grouped into spatial buckets, each with its bounding box and the maximum
+        (and first index of it) of its members' running minimum squared distance `temp`. A new
+        centre can lower a member's temp only if its distance is below the bucket maximum; the
+        float32 squared distance to the box, ((gx·gx + gy·gy) + gz·gz) with the per-axis gaps
+        computed by the same subtractions, is a lower bound of every member's float32 distance
+        (IEEE rounding is monotone), so a bucket whose bound is >= its maximum is skipped
+        with no change to any temp. The global first-index argmax is the bucket maximum that is
+        largest, exact ties to the lowest index.
+        """
+        n, npoint = len(x), len(chosen)
+        chosen[:] = 0
+        if npoint <= 1 or n == 0:
+            return
+        order, starts = _bucket_order(x, y, z, max(1, int(np.ceil(np.sqrt(n / 64.0)))))
+        num_buckets = len(starts) - 1
+        sx, sy, sz = x[order], y[order], z[order]
+        temp = np.full(n, np.float32(1e10), dtype=np.float32)
+        box = np.empty((num_buckets, 6), dtype=np.float32)
+        bucket_max = np.full(num_buckets, np.float32(1e10), dtype=np.float32)
+        bucket_arg = np.empty(num_buckets, dtype=np.int64)  # an original index
+        for b in range(num_buckets):
+            lo, hi = starts[b], starts[b + 1]
+            box[b, 0], box[b, 1] = sx[lo:hi].min(), sx[lo:hi].max()
+            box[b, 2], box[b, 3] = sy[lo:hi].min(), sy[lo:hi].max()
+            box[b, 4], box[b, 5] = sz[lo:hi].min(), sz[lo:hi].max()
+            bucket_arg[b] = order[lo]
+        zero = np.float32(0.0)
+        last = 0
+        for step in range(1, npoint):
+            cx, cy, cz = x[last], y[last], z[last]
+            for b in range(num_buckets):
+                gx = box[b, 0] - cx if cx < box[b, 0] else (cx - box[b, 1] if cx > box[b, 1] else zero)
+                gy = box[b, 2] - cy if cy < box[b, 2] else (cy - box[b, 3] if cy > box[b, 3] else zero)
+                gz = box[b, 4] - cz if cz < box[b, 4] else (cz - box[b, 5] if cz > box[b, 5] else zero)
+                if (gx * gx + gy * gy) + gz * gz >= bucket_max[b]:
+                    continue
+                lo, hi = starts[b], starts[b + 1]
+                for k in range(lo, hi):
+                    dx, dy, dz = sx[k] - cx, sy[k] - cy, sz[k] - cz
+                    temp[k] = min(temp[k], (dx * dx + dy * dy) + dz * dz)
+                best, best_value = lo, temp[lo]
+                for k in range(lo + 1, hi):
+                    if temp[k] > best_value:
+                        best, best_value = k, temp[k]
+                bucket_max[b], bucket_arg[b] = best_value, order[best]
+            best_bucket = 0
+            for b in range(1, num_buckets):
+                if bucket_max[b] > bucket_max[best_bucket] or (
+                    bucket_max[b] == bucket_max[best_bucket] and bucket_arg[b] < bucket_arg[best_bucket]
+                ):
+                    best_bucket = b
+            last = bucket_arg[best_bucket]
+            chosen[step] = last
+
+    @njit(cache=True, nogil=True)
     def farthest_point_sample(points_T: np.ndarray, npoint: int) -> np.ndarray:
         """points_T (B, 3, N) float32 -> (B, npoint) int64: start at index 0, running minimum
         squared distance from 1e10, first index of the maximum."""
-        batch, n = points_T.shape[0], points_T.shape[2]
-        chosen = np.zeros((batch, npoint), dtype=np.int64)
-        temp = np.empty(n, dtype=np.float32)
-        for b in range(batch):
-            x, y, z = points_T[b, 0], points_T[b, 1], points_T[b, 2]
-            temp[:] = np.float32(1e10)
-            last = 0
-            for step in range(1, npoint):
-                cx, cy, cz = x[last], y[last], z[last]
-                for k in range(n):
-                    dx, dy, dz = x[k] - cx, y[k] - cy, z[k] - cz
-                    temp[k] = min(temp[k], (dx * dx + dy * dy) + dz * dz)
-                best, best_value = 0, temp[0]
-                for k in range(1, n):
-                    if temp[k] > best_value:
-                        best, best_value = k, temp[k]
-                chosen[b, step] = best
-                last = best
+        chosen = np.zeros((points_T.shape[0], npoint), dtype=np.int64)
+        for b in range(points_T.shape[0]):
+            _farthest_point_sample_one(points_T[b, 0], points_T[b, 1], points_T[b, 2], chosen[b])
         return chosen
 
     @njit(cache=True, nogil=True)
@@ -121,3 +187,21 @@ if AVAILABLE:
                 sq_dist[b, i, 0], sq_dist[b, i, 1], sq_dist[b, i, 2] = d1, d2, d3
                 idx[b, i, 0], idx[b, i, 1], idx[b, i, 2] = i1, i2, i3
         return sq_dist, idx
+
+    @njit(cache=True, nogil=True)
+    def level_geometry(points_T: np.ndarray, npoint: int, radius_sq: np.float32, nsample: int):
+        """One set-abstraction level's sampling and grouping in one call, points_T (B, 3, N):
+        (centres_T (B, 3, npoint) float32 = the FPS sample, ball-query indices (B, npoint,
+        nsample), three-NN squared distances and indices (B, N, 3) of the points among the
+        centres). The next level's points_T is centres_T, so a cloud's whole geometry moves
+        between NumPy and torch once, not per operator."""
+        chosen = farthest_point_sample(points_T, npoint)
+        batch = points_T.shape[0]
+        centres_T = np.empty((batch, 3, npoint), dtype=np.float32)
+        for b in range(batch):
+            for axis in range(3):
+                for j in range(npoint):
+                    centres_T[b, axis, j] = points_T[b, axis, chosen[b, j]]
+        neighbour_idx = ball_query(points_T, centres_T, radius_sq, nsample)
+        nn_sq_dist, nn_idx = three_nn(points_T, centres_T)
+        return centres_T, neighbour_idx, nn_sq_dist, nn_idx

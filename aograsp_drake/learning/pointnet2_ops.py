@@ -27,6 +27,10 @@ Distance blocks are processed in chunks of about 1 MiB: on a CPU a (1024, 4096) 
 16 MiB, and every extra pass over memory that size costs more than the arithmetic.
 """
 
+import os
+from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 import torch
 
@@ -320,6 +324,67 @@ def ball_query_and_three_nn(
     if not with_three_nn:
         return neighbour_idx, None, None
     return neighbour_idx, torch.from_numpy(np.sqrt(nn_sq_dist)), torch.from_numpy(nn_idx)
+
+
+def level_geometries(
+    xyz: torch.Tensor, npoints: Sequence[int], radii: Sequence[float], nsamples: Sequence[int]
+) -> list[tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]]:
+    """Sampling and grouping of successive set-abstraction levels for clouds xyz (B, N, 3): per
+    level (points (B, N_l, 3), centres (B, M, 3) = the FPS sample of points, neighbour_idx
+    (B, M, nsample), nn_dist (B, N_l, 3) Euclidean and nn_idx (B, N_l, 3) of the points'
+    three nearest centres); each level's points are the previous level's centres.
+
+    Compiled: one call per level, the coordinates staying in NumPy between levels. The kernels
+    release the GIL, so with more than one torch thread a batch is split into that many groups
+    of clouds run at once (the rules are per cloud, so the result is the same).
+    """
+    if not use_compiled_kernels():
+        levels, points = [], xyz.detach().to("cpu", torch.float32)
+        for npoint, radius, nsample in zip(npoints, radii, nsamples):
+            centres = gather_rows(points, farthest_point_sample(points, npoint))
+            levels.append((points, centres, *ball_query_and_three_nn(points, centres, radius, nsample)))
+            points = centres
+        return levels
+    points_T = _coordinates_T(xyz)
+    settings = [
+        (int(npoint), np.float32(radius) * np.float32(radius), int(nsample))
+        for npoint, radius, nsample in zip(npoints, radii, nsamples)
+    ]
+
+    def run(cloud_group: np.ndarray) -> list[tuple[np.ndarray, ...]]:
+        levels, level_points_T = [], cloud_group
+        for setting in settings:
+            centres_T, neighbour_idx, nn_sq_dist, nn_idx = kernels.level_geometry(level_points_T, *setting)
+            levels.append((level_points_T, centres_T, neighbour_idx, np.sqrt(nn_sq_dist), nn_idx))
+            level_points_T = centres_T
+        return levels
+
+    groups = min(torch.get_num_threads(), len(points_T))
+    if groups > 1:
+        parts = list(thread_pool(groups).map(run, np.array_split(points_T, groups)))
+        levels = [tuple(np.concatenate(arrays) for arrays in zip(*level)) for level in zip(*parts)]
+    else:
+        levels = run(points_T)
+    return [
+        (
+            torch.from_numpy(level_points_T).transpose(1, 2).contiguous(),
+            torch.from_numpy(centres_T).transpose(1, 2).contiguous(),
+            *(torch.from_numpy(array) for array in rest),
+        )
+        for level_points_T, centres_T, *rest in levels
+    ]
+
+
+# (pid, workers, pool): a forked child inherits the object but not its threads, so it makes its own.
+_POOL: tuple[int, int, ThreadPoolExecutor] | None = None
+
+
+def thread_pool(workers: int) -> ThreadPoolExecutor:
+    """A process-wide pool of at least `workers` threads, for work that releases the GIL."""
+    global _POOL
+    if _POOL is None or _POOL[0] != os.getpid() or _POOL[1] < workers:
+        _POOL = (os.getpid(), workers, ThreadPoolExecutor(workers, thread_name_prefix="pointnet2"))
+    return _POOL[2]
 
 
 def ball_query(xyz: torch.Tensor, new_xyz: torch.Tensor, radius: float, nsample: int) -> torch.Tensor:

@@ -209,18 +209,19 @@ class PointNet2Backbone(nn.Module):
         reference's index ops), so it can be computed separately, e.g. in data-loading workers.
         It runs on the CPU (NumPy inside); the results are moved to xyz's device.
         """
-        levels = []
-        points = xyz.detach().to("cpu", torch.float32)
-        for sa in self.SA_modules:
-            centres = ops.gather_rows(points, ops.farthest_point_sample(points, sa.npoint))
-            neighbour_idx, nn_dist, nn_idx = ops.ball_query_and_three_nn(
-                points, centres, sa.radius, sa.nsample
-            )
-            level = LevelGeometry(
-                points, centres, neighbour_idx, nn_idx, ops.inverse_distance_weights(nn_dist)
-            )
-            levels.append(LevelGeometry(*(tensor.to(xyz.device) for tensor in level)))
-            points = centres
+        sa_modules = list(self.SA_modules)
+        levels = ops.level_geometries(
+            xyz,
+            [sa.npoint for sa in sa_modules],
+            [sa.radius for sa in sa_modules],
+            [sa.nsample for sa in sa_modules],
+        )
+        levels = [
+            LevelGeometry(points, centres, neighbour_idx, nn_idx, ops.inverse_distance_weights(nn_dist))
+            for points, centres, neighbour_idx, nn_dist, nn_idx in levels
+        ]
+        if xyz.device.type != "cpu":
+            levels = [LevelGeometry(*(tensor.to(xyz.device) for tensor in level)) for level in levels]
         return levels
 
     def features_from_geometry(self, xyz: torch.Tensor, levels: Sequence[LevelGeometry]) -> torch.Tensor:
@@ -290,12 +291,48 @@ class PointScoreNet(nn.Module):
         """
         if xyz.ndim != 3 or xyz.shape[-1] != 3:
             raise ValueError(f"xyz must be (B, N, 3), got {tuple(xyz.shape)}")
-        return self.pointnet2(xyz)
+        return _in_cloud_groups(self.pointnet2, xyz, self.training)
 
     def scores_from_features(self, features: torch.Tensor) -> torch.Tensor:
         """Per-point features (B, N, 128) -> scores (B, N) in (0, 1)."""
         return self.point_score(features)
 
+    def _scores(self, xyz: torch.Tensor) -> torch.Tensor:
+        return self.scores_from_features(self.pointnet2(xyz))
+
     def forward(self, xyz: torch.Tensor) -> torch.Tensor:
         """xyz (B, N, 3) float32, mean-centred -> scores (B, N) in (0, 1)."""
-        return self.scores_from_features(self.point_features(xyz))
+        if xyz.ndim != 3 or xyz.shape[-1] != 3:
+            raise ValueError(f"xyz must be (B, N, 3), got {tuple(xyz.shape)}")
+        return _in_cloud_groups(self._scores, xyz, self.training)
+
+
+def _in_cloud_groups(function, xyz: torch.Tensor, training: bool) -> torch.Tensor:
+    """function(xyz) for a batch of clouds; without gradients, in eval mode, with T > 1 torch
+    threads and more than one cloud on the CPU: as T batched calls on groups of clouds at once,
+    each on one thread (every output row depends on its own cloud alone, so the result is the
+    same up to float rounding).
+
+    torch's own intra-op threads meet at a barrier after every operator; on a shared machine a
+    descheduled thread stalls the other at each of the forward's hundreds of operators (batch 16
+    at 2 threads: 300-460 ms per cloud on a loaded 2-core machine, against ~40 at 1 thread).
+    Independent groups never wait for each other. Batch statistics (training) and gradients
+    need the whole batch in one graph, so they take the plain call.
+    """
+    threads = torch.get_num_threads()
+    if training or torch.is_grad_enabled() or threads < 2 or len(xyz) < 2 or xyz.device.type != "cpu":
+        return function(xyz)
+    inference = torch.is_inference_mode_enabled()
+
+    def run(group: torch.Tensor) -> torch.Tensor:
+        # Grad mode and torch's thread count are per thread: the pool threads take the caller's.
+        torch.set_num_threads(1)
+        with torch.inference_mode() if inference else torch.no_grad():
+            return function(group)
+
+    groups = torch.tensor_split(xyz, min(threads, len(xyz)))
+    torch.set_num_threads(1)
+    try:
+        return torch.cat(list(ops.thread_pool(len(groups)).map(run, groups)))
+    finally:
+        torch.set_num_threads(threads)
