@@ -18,24 +18,24 @@ from aograsp_drake.paths import cache_dir
 
 BASELINE_COMMIT = "5099bf8"  # main when issue 20 measured the predictor
 _MODULES = ("pointnet2_kernels", "pointnet2_ops", "pointscore_net")
-_PACKAGE = f"aograsp_predictor_{BASELINE_COMMIT}"
 
 
-def load_baseline(repo_root: Path) -> ModuleType:
-    """The baseline's `pointscore_net` module. Raises RuntimeError when git cannot supply it."""
+def load_baseline(repo_root: Path, commit: str = BASELINE_COMMIT) -> ModuleType:
+    """The `pointscore_net` module of `commit`. Raises RuntimeError when git cannot supply it."""
     root = cache_dir("benchmark_baseline")
-    package = root / _PACKAGE
+    package_name = f"aograsp_predictor_{commit}"
+    package = root / package_name
     if not (package / "pointscore_net.py").is_file():
         package.mkdir(parents=True, exist_ok=True)
         for name in _MODULES:
             shown = subprocess.run(
-                ["git", "show", f"{BASELINE_COMMIT}:aograsp_drake/learning/{name}.py"],
+                ["git", "show", f"{commit}:aograsp_drake/learning/{name}.py"],
                 cwd=repo_root,
                 capture_output=True,
                 text=True,
             )
             if shown.returncode != 0:
-                raise RuntimeError(f"git show {BASELINE_COMMIT}: {shown.stderr.strip()}")
+                raise RuntimeError(f"git show {commit}: {shown.stderr.strip()}")
             text = shown.stdout
             for other in _MODULES:
                 text = text.replace(f"from aograsp_drake.learning import {other}", f"from . import {other}")
@@ -43,4 +43,4 @@ def load_baseline(repo_root: Path) -> ModuleType:
         (package / "__init__.py").write_text("")
     if str(root) not in sys.path:
         sys.path.insert(0, str(root))
-    return importlib.import_module(f"{_PACKAGE}.pointscore_net")
+    return importlib.import_module(f"{package_name}.pointscore_net")

@@ -157,6 +157,18 @@ def test_three_nn_exact_ties_keep_lowest_index():
     assert idx[0, 0].tolist() == [0, 1, 2]
 
 
+def test_three_nn_exact_ties_across_buckets():
+    # Enough known points for the compiled search's several spatial buckets, all on a coarse
+    # grid: many equidistant neighbours in different buckets, where the lowest index must win.
+    rng = np.random.default_rng(12)
+    known = (rng.integers(-4, 5, size=(700, 3)) * 0.1).astype(np.float32)
+    unknown = (rng.integers(-9, 10, size=(2000, 3)) * 0.05).astype(np.float32)
+    dist, idx = ops.three_nn(torch.from_numpy(unknown)[None], torch.from_numpy(known)[None])
+    expected_dist, expected_idx = three_nn_reference(unknown, known)
+    np.testing.assert_array_equal(idx[0].numpy(), expected_idx)
+    np.testing.assert_array_equal(dist[0].numpy(), expected_dist)
+
+
 def test_gather_rows_batched():
     values = torch.arange(2 * 5 * 3, dtype=torch.float32).view(2, 5, 3)
     idx = torch.tensor([[[4, 0], [1, 1]], [[2, 3], [0, 4]]])

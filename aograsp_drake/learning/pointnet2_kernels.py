@@ -161,29 +161,76 @@ if AVAILABLE:
     def three_nn(unknown_T: np.ndarray, known_T: np.ndarray):
         """unknown_T (B, 3, n), known_T (B, 3, m >= 3) float32 -> (squared distances (B, n, 3)
         float32, indices (B, n, 3) int64): the 3 nearest known points, nearest first, exact
-        ties to the lowest index (strict comparisons while scanning in index order)."""
+        ties to the lowest index.
+
+        The known points are grouped into spatial buckets (as in FPS). Per unknown point the
+        bucket with the smallest float32 lower bound (see `_farthest_point_sample_one`) is
+        scanned first, then every other bucket whose bound is not above the third-nearest
+        distance so far: a skipped bucket holds only points strictly farther than three found
+        ones. Buckets come in no index order, so candidates are ranked by (distance, index).
+        """
         batch, n, m = unknown_T.shape[0], unknown_T.shape[2], known_T.shape[2]
         sq_dist = np.empty((batch, n, 3), dtype=np.float32)
         idx = np.zeros((batch, n, 3), dtype=np.int64)
-        row = np.empty(m, dtype=np.float32)
+        inf = np.float32(np.inf)
+        zero = np.float32(0.0)
         for b in range(batch):
             kx, ky, kz = known_T[b, 0], known_T[b, 1], known_T[b, 2]
+            order, starts = _bucket_order(kx, ky, kz, max(1, int(np.ceil(np.sqrt(m / 64.0)))))
+            num_buckets = len(starts) - 1
+            sx, sy, sz = kx[order], ky[order], kz[order]
+            box = np.empty((6, num_buckets), dtype=np.float32)
+            for bucket in range(num_buckets):
+                lo, hi = starts[bucket], starts[bucket + 1]
+                box[0, bucket], box[1, bucket] = sx[lo:hi].min(), sx[lo:hi].max()
+                box[2, bucket], box[3, bucket] = sy[lo:hi].min(), sy[lo:hi].max()
+                box[4, bucket], box[5, bucket] = sz[lo:hi].min(), sz[lo:hi].max()
+            bound = np.empty(num_buckets, dtype=np.float32)
+            row = np.empty(m, dtype=np.float32)
             for i in range(n):
                 ux, uy, uz = unknown_T[b, 0, i], unknown_T[b, 1, i], unknown_T[b, 2, i]
-                for k in range(m):
-                    dx, dy, dz = kx[k] - ux, ky[k] - uy, kz[k] - uz
-                    row[k] = (dx * dx + dy * dy) + dz * dz
-                d1 = d2 = d3 = np.float32(np.inf)
-                i1 = i2 = i3 = 0
-                for k in range(m):
-                    d = row[k]
-                    if d < d3:
-                        if d < d1:
-                            d3, i3, d2, i2, d1, i1 = d2, i2, d1, i1, d, k
-                        elif d < d2:
-                            d3, i3, d2, i2 = d2, i2, d, k
-                        else:
-                            d3, i3 = d, k
+                nearest_bucket = 0
+                for bucket in range(num_buckets):
+                    gx = (
+                        box[0, bucket] - ux
+                        if ux < box[0, bucket]
+                        else (ux - box[1, bucket] if ux > box[1, bucket] else zero)
+                    )
+                    gy = (
+                        box[2, bucket] - uy
+                        if uy < box[2, bucket]
+                        else (uy - box[3, bucket] if uy > box[3, bucket] else zero)
+                    )
+                    gz = (
+                        box[4, bucket] - uz
+                        if uz < box[4, bucket]
+                        else (uz - box[5, bucket] if uz > box[5, bucket] else zero)
+                    )
+                    bound[bucket] = (gx * gx + gy * gy) + gz * gz
+                    if bound[bucket] < bound[nearest_bucket]:
+                        nearest_bucket = bucket
+                d1 = d2 = d3 = inf
+                i1 = i2 = i3 = m  # past every index, so a real point at equal distance ranks first
+                for visit in range(num_buckets + 1):
+                    bucket = nearest_bucket if visit == 0 else visit - 1
+                    if (visit > 0 and bucket == nearest_bucket) or bound[bucket] > d3:
+                        continue
+                    lo, hi = starts[bucket], starts[bucket + 1]
+                    for k in range(lo, hi):  # a separate loop, so that it vectorises
+                        dx, dy, dz = sx[k] - ux, sy[k] - uy, sz[k] - uz
+                        row[k - lo] = (dx * dx + dy * dy) + dz * dz
+                    for k in range(lo, hi):
+                        d = row[k - lo]
+                        if d > d3:
+                            continue
+                        j = order[k]
+                        if d < d3 or j < i3:
+                            if d < d1 or (d == d1 and j < i1):
+                                d3, i3, d2, i2, d1, i1 = d2, i2, d1, i1, d, j
+                            elif d < d2 or (d == d2 and j < i2):
+                                d3, i3, d2, i2 = d2, i2, d, j
+                            else:
+                                d3, i3 = d, j
                 sq_dist[b, i, 0], sq_dist[b, i, 1], sq_dist[b, i, 2] = d1, d2, d3
                 idx[b, i, 0], idx[b, i, 1], idx[b, i, 2] = i1, i2, i3
         return sq_dist, idx

@@ -100,12 +100,14 @@ class _PointwiseStack:
         step = max(1, _INFERENCE_CHUNK_ROWS // max(1, rows_per_item))
         return [slice(start, start + step) for start in range(0, num_items, step)]
 
-    def __call__(self, x: torch.Tensor) -> torch.Tensor:
-        """x (..., C_in) -> (..., C_out)."""
+    def __call__(self, x: torch.Tensor, first_layer: int = 0) -> torch.Tensor:
+        """x (..., C_in) -> (..., C_out); from layer `first_layer` on (eval only) when the
+        caller has applied the earlier ones itself."""
         if self.folded is not None:
-            for weight, bias in self.folded:
+            for weight, bias in self.folded[first_layer:]:
                 x = F.relu_(F.linear(x, weight, bias))
             return x
+        assert first_layer == 0, "layers are only split off in eval mode"
         for conv, bn in self.pairs:
             x = F.relu_(_batch_norm_last_dim(bn, F.linear(x, conv.weight.flatten(1))))
         return x
@@ -150,11 +152,30 @@ class SetAbstraction(nn.Module):
         mlp = _PointwiseStack(self.mlps[0])
         # One gather of [xyz, features] rows; the centre is then subtracted from the xyz part.
         table = torch.cat([xyz, features], dim=-1)
+        if mlp.folded is not None and table.shape[-1] >= mlp.folded[0][0].shape[0]:
+            return self._forward_projected_first(mlp, table, new_xyz, neighbour_idx)
         pieces = []
         for centres in mlp.chunks(new_xyz.shape[1], xyz.shape[0] * self.nsample):
             grouped = ops.gather_rows(table, neighbour_idx[:, centres])  # (B, m, K, 3 + C)
             grouped[..., :3] -= new_xyz[:, centres].unsqueeze(2)
             pieces.append(mlp(grouped).amax(dim=2))
+        return _concat(pieces, dim=1)
+
+    def _forward_projected_first(
+        self, mlp: _PointwiseStack, table: torch.Tensor, new_xyz: torch.Tensor, neighbour_idx: torch.Tensor
+    ) -> torch.Tensor:
+        """Eval, first layer at least as wide in as out: the layer is linear, so
+        W·[xyz_j − c, f_j] + b = (W·[xyz_j, f_j]) − (W_xyz·c − b). Projecting each point once and
+        each centre once, then gathering the projections, does the layer's product on N + M rows
+        instead of M·K (levels 1-3: ~9 % of the forward's FLOPs); float rounding differs only."""
+        weight, bias = mlp.folded[0]
+        projected = F.linear(table, weight)  # (B, N, C1)
+        centre_terms = F.linear(new_xyz, weight[:, :3], -bias)  # (B, M, C1)
+        pieces = []
+        for centres in mlp.chunks(new_xyz.shape[1], table.shape[0] * self.nsample):
+            grouped = ops.gather_rows(projected, neighbour_idx[:, centres])  # (B, m, K, C1)
+            grouped -= centre_terms[:, centres].unsqueeze(2)
+            pieces.append(mlp(F.relu_(grouped), first_layer=1).amax(dim=2))
         return _concat(pieces, dim=1)
 
 
@@ -177,6 +198,19 @@ class FeaturePropagation(nn.Module):
         (B, n, 3) indices and weights -> (B, n, C')."""
         mlp = _PointwiseStack(self.mlp)
         pieces = []
+        if mlp.folded is not None:
+            # The first layer is linear and so is the interpolation: W_c·Σ w_k coarse_k =
+            # Σ w_k (W_c·coarse_k), so the coarse features are projected on their m rows before
+            # being interpolated to the n > m fine points (~12 % of the forward's FLOPs saved).
+            weight, bias = mlp.folded[0]
+            channels = coarse_features.shape[-1]
+            projected = F.linear(coarse_features, weight[:, :channels])  # (B, m, C1)
+            skip_weight = weight[:, channels:].contiguous()
+            for points in mlp.chunks(fine_features.shape[1], fine_features.shape[0]):
+                first = F.linear(fine_features[:, points], skip_weight, bias)
+                first += ops.three_interpolate(projected, nn_idx[:, points], nn_weight[:, points])
+                pieces.append(mlp(F.relu_(first), first_layer=1))
+            return _concat(pieces, dim=1)
         for points in mlp.chunks(fine_features.shape[1], fine_features.shape[0]):
             interpolated = ops.three_interpolate(coarse_features, nn_idx[:, points], nn_weight[:, points])
             pieces.append(mlp(torch.cat([interpolated, fine_features[:, points]], dim=-1)))
