@@ -43,8 +43,24 @@ def run_episode(
     build_time = time.perf_counter() - start
 
     if meshcat is not None:
-        # Look at the robot and the object from the front-left, slightly above.
-        meshcat.SetCameraPose(camera_in_world=[2.3, -1.9, 1.6], target_in_world=[0.45, 0.0, 0.45])
+        # Frame the robot and the object from the front-left, slightly above: the box around
+        # their bodies' origins, plus a margin for the links' extent and the arm's reach, fits
+        # Meshcat's 75 deg vertical field of view (a fixed far camera left them small).
+        instances = [plant.GetModelInstanceByName(PANDA)]
+        if plant.HasModelInstanceNamed(OBJECT):
+            instances.append(plant.GetModelInstanceByName(OBJECT))
+        p_WB = np.array(
+            [
+                plant.EvalBodyPoseInWorld(plant_context, plant.get_body(index)).translation()
+                for instance in instances
+                for index in plant.GetBodyIndices(instance)
+            ]
+        )
+        target = (p_WB.min(axis=0) + p_WB.max(axis=0)) / 2
+        radius = np.linalg.norm(p_WB.max(axis=0) - p_WB.min(axis=0)) / 2 + 0.2
+        direction = np.array([1.85, -1.9, 1.15]) / np.linalg.norm([1.85, -1.9, 1.15])
+        camera = target + direction * radius / np.tan(np.radians(37.5))
+        meshcat.SetCameraPose(camera_in_world=camera, target_in_world=target)
     if meshcat is not None and record:
         meshcat.StartRecording(frames_per_second=32.0, set_visualizations_while_recording=False)
     simulator.Initialize()

@@ -17,7 +17,7 @@ from aograsp_drake.atomic_io import atomic_write_bytes
 from aograsp_drake.paths import cache_dir
 
 # Bump when the conversion below changes, so stale caches are not reused.
-PANDA_CONVERSION_VERSION = "3"
+PANDA_CONVERSION_VERSION = "4"
 
 PANDA_ARM_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
 PANDA_FLANGE_LINK = "panda_link8"
@@ -113,12 +113,37 @@ def _convert_visual_mesh(source_dir: Path, uri: str, out_dir: Path) -> str:
     target = out_dir / (Path(relative).with_suffix(".gltf").name)
     if not target.exists():
         scene = trimesh.load(source, force="scene")
+        _decimate(scene)
         # glTF is y-up and Drake turns it z-up on load (+90 deg about x); undo that here.
         scene.apply_transform(trimesh.transformations.rotation_matrix(-np.pi / 2, [1.0, 0.0, 0.0]))
         files = trimesh.exchange.gltf.export_gltf(scene, embed_buffers=True)
         (data,) = files.values()
         _write_atomically(target, data)
     return target.name
+
+
+# The visual meshes are CAD tessellations, ~126k triangles for the 8 links (13 MB of glTF, most of
+# an episode's HTML replay). Quadric decimation to this share of each part's triangles keeps the
+# Panda's silhouette and its coloured parts; small parts (caps, logos) are kept as they are.
+# Visual only: collision uses the URDF's spheres and cylinders.
+_VISUAL_FACE_FRACTION = 0.08
+_MIN_DECIMATED_FACES = 120
+
+
+def _decimate(scene) -> None:
+    """Replaces each large geometry of a trimesh Scene by its quadric decimation, same material."""
+    import trimesh
+
+    for name, mesh in list(scene.geometry.items()):
+        if len(mesh.faces) <= 2 * _MIN_DECIMATED_FACES:
+            continue
+        material = mesh.visual.material
+        # COLLADA repeats a vertex per face corner; the decimation needs the shared vertices.
+        mesh.merge_vertices(merge_tex=True, merge_norm=True)
+        target = max(_MIN_DECIMATED_FACES, int(len(mesh.faces) * _VISUAL_FACE_FRACTION))
+        simplified = mesh.simplify_quadric_decimation(face_count=target)
+        simplified.visual = trimesh.visual.TextureVisuals(material=material)
+        scene.geometry[name] = simplified
 
 
 def _write_atomically(path: Path, data: bytes) -> None:

@@ -81,15 +81,19 @@ def test_replay_renders_the_robot(tmp_path):
     run_episode(scenario, meshcat=meshcat, record=True)
     with_robot = tmp_path / "with_robot.html"
     with_robot.write_text(meshcat.StaticHtml())
-    # The same page with the robot hidden tells which pixels are the robot's.
-    meshcat.SetProperty("/drake/illustration", "visible", False)
+    # The same page with the arm and gripper hidden tells which pixels are the robot's.
+    for robot in ("panda", "gripper"):
+        meshcat.SetProperty(f"/drake/illustration/{robot}", "visible", False)
     without_robot = tmp_path / "without_robot.html"
     without_robot.write_text(meshcat.StaticHtml())
     shown = screenshot(with_robot, tmp_path / "with.png")
     hidden = screenshot(without_robot, tmp_path / "without.png")
     robot_pixels = np.abs(shown - hidden).sum(axis=2) > 60
-    assert robot_pixels.mean() > 0.01, "the robot covers almost no pixels of the replay"
+    # The camera frames the robot: 6 % of the pixels and 60 % of the height here, against 0.3 %
+    # and 18 % with the former fixed far camera.
+    assert robot_pixels.mean() > 0.04, "the robot covers few pixels of the replay"
     rows, cols = np.nonzero(robot_pixels)
+    assert (rows.max() - rows.min()) / shown.shape[0] > 0.4, "the robot is small in the frame"
     # The robot stands in the middle of the view we set, not at an edge artefact.
     assert 0.2 < cols.mean() / shown.shape[1] < 0.8
     assert 0.1 < rows.mean() / shown.shape[0] < 0.9
