@@ -24,6 +24,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 TIMEOUT_S = 1800  # Per benchmark: generous, the numbers are meant for loaded machines too.
 PREDICT_TARGET_MS = 60.0  # Issue: batch 1, 4096 points.
+PREDICT_BATCH16_TARGET_MS = 40.0  # Issue 20: per cloud at batch 16, 2 threads.
+REPLAY_TARGET_MB = 4.0  # Issue 20: the default scenario's HTML replay.
 TRIALS_TARGET = 25.0  # Issue 6: floating-gripper trials/s/worker, counting rejects.
 
 
@@ -64,45 +66,93 @@ def script(name: str, full: list[str], quick: list[str]) -> Callable[[bool, str]
 
 
 def predict_rows(r):
-    return [
-        Row(
-            f"prediction latency, batch 1, 4096 points, {r['threads']}-thread",
-            r["forward_batch1_wall_ms"],
-            "ms",
-            "target (issue)",
-            PREDICT_TARGET_MS,
-            True,
-        ),
-        Row(
-            "prediction per cloud at batch 16",
-            r["per_cloud_batch16_wall_ms"],
-            "ms",
-            "batch 1",
-            r["forward_batch1_wall_ms"],
-            True,
-        ),
-        Row(
-            "ball query, 4 levels, batch 1",
-            r["ball_query_wall_ms"],
-            "ms",
-            "naive per-centre loop",
-            r["naive_ball_query_wall_ms"],
-            True,
-        ),
-    ] + (
+    return (
         [
             Row(
-                "geometry (FPS, ball query, three-NN), 4 levels, compiled",
-                r["geometry_compiled_wall_ms"],
+                f"prediction latency, batch 1, 4096 points, {r['threads']}-thread",
+                r["forward_batch1_wall_ms"],
                 "ms",
-                "NumPy implementation",
-                r["geometry_numpy_wall_ms"],
+                "target (issue)",
+                PREDICT_TARGET_MS,
+                True,
+            ),
+            Row(
+                "prediction per cloud at batch 16",
+                r["per_cloud_batch16_wall_ms"],
+                "ms",
+                "batch 1",
+                r["forward_batch1_wall_ms"],
+                True,
+            ),
+            Row(
+                "ball query, 4 levels, batch 1",
+                r["ball_query_wall_ms"],
+                "ms",
+                "naive per-centre loop",
+                r["naive_ball_query_wall_ms"],
                 True,
             ),
         ]
-        if "geometry_compiled_wall_ms" in r
-        else []
+        + (
+            [
+                Row(
+                    f"prediction, batch 1, {r['threads']}-thread, alternating with the old predictor",
+                    r["vs_baseline_batch1_wall_ms"],
+                    "ms",
+                    f"predictor of {r['baseline_commit']} (same run)",
+                    r["baseline_batch1_wall_ms"],
+                    True,
+                ),
+                Row(
+                    f"prediction per cloud at batch 16, {r['batch16_threads']} threads",
+                    r["vs_baseline_per_cloud_batch16_wall_ms"],
+                    "ms",
+                    f"predictor of {r['baseline_commit']} (same run)",
+                    r["baseline_per_cloud_batch16_wall_ms"],
+                    True,
+                ),
+                Row(
+                    f"prediction per cloud at batch 16, {r['batch16_threads']} threads",
+                    r["vs_baseline_per_cloud_batch16_wall_ms"],
+                    "ms",
+                    "target (issue 20)",
+                    PREDICT_BATCH16_TARGET_MS,
+                    True,
+                ),
+            ]
+            if "baseline_batch1_wall_ms" in r
+            else []
+        )
+        + (
+            [
+                Row(
+                    "geometry (FPS, ball query, three-NN), 4 levels, compiled",
+                    r["geometry_compiled_wall_ms"],
+                    "ms",
+                    "NumPy implementation",
+                    r["geometry_numpy_wall_ms"],
+                    True,
+                ),
+            ]
+            if "geometry_compiled_wall_ms" in r
+            else []
+        )
     )
+
+
+def replay_rows(r):
+    size_mb, undecimated_mb = r["replay_bytes"] / 1e6, r["undecimated_replay_bytes"] / 1e6
+    return [
+        Row("HTML replay, default scenario", size_mb, "MB", "target (issue 20)", REPLAY_TARGET_MB, True),
+        Row(
+            "HTML replay, default scenario",
+            size_mb,
+            "MB",
+            "Panda meshes not decimated (same run)",
+            undecimated_mb,
+            True,
+        ),
+    ]
 
 
 def cloud_rows(r):
@@ -235,6 +285,7 @@ BENCHMARKS = {
         ),
         predict_rows,
     ),
+    "replay": Benchmark("HTML replay size (replay_size.py)", script("replay_size.py", [], []), replay_rows),
     "cloud": Benchmark(
         "cloud extraction (cloud_extraction_speed.py)",
         script("cloud_extraction_speed.py", [], ["--repeats", "3", "--naive-subsample", "128"]),

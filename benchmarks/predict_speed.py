@@ -14,13 +14,19 @@ process waits for a core):
   exact distances, both over all 4 levels, the baseline run once (it is slow): the ratio;
 - the geometry (FPS + ball query + three-NN, 4 levels) and the forward pass at batch 1 with the
   compiled loops (`pointnet2_kernels`, Numba) against the vectorised NumPy implementation, in
-  the same run (the rows above use whichever is active: compiled when Numba is installed).
+  the same run (the rows above use whichever is active: compiled when Numba is installed);
+- today's predictor against the one before issue 20's speed work (`predict_baseline.py`,
+  commit 5099bf8, same weights and clouds, its scores checked to agree within 1e-5): batch 1
+  at --threads and per cloud at batch 16 at --batch16-threads (default 2), the two
+  implementations called alternately so that both see the same machine load; the ratio is the
+  median of the per-pair ratios.
 """
 
 import argparse
 import json
 import os
 import time
+from pathlib import Path
 from unittest import mock
 
 import numpy as np
@@ -30,6 +36,13 @@ from aograsp_drake.learning import pointnet2_kernels as kernels
 from aograsp_drake.learning import pointnet2_ops as ops
 from aograsp_drake.learning.pointscore_net import PointScoreNet
 from aograsp_drake.learning.preprocess import prepare_cloud
+
+try:
+    from predict_baseline import BASELINE_COMMIT, load_baseline
+except ImportError:  # run as benchmarks.predict_speed
+    from benchmarks.predict_baseline import BASELINE_COMMIT, load_baseline
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def box_view_C(num_points: int, rng: np.random.Generator) -> np.ndarray:
@@ -54,6 +67,48 @@ def measure(function, runs: int) -> tuple[float, float]:
         wall.append(time.perf_counter() - w0)
         cpu.append(time.process_time() - c0)
     return 1e3 * float(np.median(wall)), 1e3 * float(np.median(cpu))
+
+
+def measure_pair(new, old, runs: int) -> tuple[float, float, float]:
+    """(median wall ms of new, of old, median of the per-pair ratios old / new), the two called
+    alternately `runs` times after one warm-up call each."""
+    new()
+    old()
+    new_s, old_s = [], []
+    for _ in range(runs):
+        for function, times in ((new, new_s), (old, old_s)):
+            start = time.perf_counter()
+            function()
+            times.append(time.perf_counter() - start)
+    new_s, old_s = np.array(new_s), np.array(old_s)
+    return 1e3 * float(np.median(new_s)), 1e3 * float(np.median(old_s)), float(np.median(old_s / new_s))
+
+
+def compare_with_baseline(model, single, clouds, args) -> dict:
+    """Today's forward against the pre-issue-20 predictor's, same weights: see the docstring."""
+    baseline = load_baseline(ROOT).PointScoreNet().eval()
+    baseline.load_state_dict(model.state_dict())
+    with torch.inference_mode():
+        difference = (model(clouds) - baseline(clouds)).abs().max().item()
+        if difference > 1e-5:
+            raise AssertionError(f"scores differ from the baseline's by {difference:.2e} (> 1e-5)")
+        batch1 = measure_pair(lambda: model(single), lambda: baseline(single), args.runs)
+        torch.set_num_threads(args.batch16_threads)
+        try:
+            batch16 = measure_pair(lambda: model(clouds), lambda: baseline(clouds), args.batch16_runs)
+        finally:
+            torch.set_num_threads(args.threads)
+    return {
+        "baseline_commit": BASELINE_COMMIT,
+        "baseline_max_score_difference": difference,
+        "batch16_threads": args.batch16_threads,
+        "vs_baseline_batch1_wall_ms": batch1[0],
+        "baseline_batch1_wall_ms": batch1[1],
+        "vs_baseline_batch1_ratio": batch1[2],
+        "vs_baseline_per_cloud_batch16_wall_ms": batch16[0] / len(clouds),
+        "baseline_per_cloud_batch16_wall_ms": batch16[1] / len(clouds),
+        "vs_baseline_batch16_ratio": batch16[2],
+    }
 
 
 def naive_ball_query(xyz: torch.Tensor, new_xyz: torch.Tensor, radius: float, nsample: int) -> torch.Tensor:
@@ -81,6 +136,13 @@ def main():
         default=len(os.sched_getaffinity(0)),
         help="torch intra-op threads (default: the cores available)",
     )
+    parser.add_argument(
+        "--batch16-threads",
+        type=int,
+        default=2,
+        help="torch threads for the batch-16 comparison with the baseline",
+    )
+    parser.add_argument("--no-baseline", action="store_true", help="skip the comparison with the baseline")
     parser.add_argument("--json", help="also write the numbers here")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
@@ -138,6 +200,13 @@ def main():
             rows.append((f"batch 1: geometry, 4 levels, {name}", *geometry_ms))
             rows.append((f"batch 1: forward, {name} geometry", *forward_ms))
 
+    comparison = {}
+    if not args.no_baseline:
+        try:
+            comparison = compare_with_baseline(model, single, clouds, args)
+        except RuntimeError as e:  # no git history: the comparison rows are left out
+            print(f"no baseline comparison: {e}")
+
     print(
         f"PointScoreNet on CPU, 4096 points, torch threads = {args.threads}, "
         f"median of {args.runs} runs (batch 16: {args.batch16_runs})"
@@ -157,8 +226,25 @@ def main():
         )
     target = "met" if rows[0][1] <= 60.0 else "not met"
     print(f"target <= 60 ms wall at batch 1: {target} ({rows[0][1]:.1f} ms)")
+    if comparison:
+        c = comparison
+        print(
+            f"vs the predictor of {c['baseline_commit']} (alternating calls, scores within "
+            f"{c['baseline_max_score_difference']:.1e}):\n"
+            f"  batch 1, {args.threads} thread(s): {c['vs_baseline_batch1_wall_ms']:.1f} ms vs "
+            f"{c['baseline_batch1_wall_ms']:.1f} ms, {c['vs_baseline_batch1_ratio']:.2f}x\n"
+            f"  per cloud at batch 16, {c['batch16_threads']} threads: "
+            f"{c['vs_baseline_per_cloud_batch16_wall_ms']:.1f} ms vs "
+            f"{c['baseline_per_cloud_batch16_wall_ms']:.1f} ms, {c['vs_baseline_batch16_ratio']:.2f}x "
+            f"(target <= 40 ms: {'met' if c['vs_baseline_per_cloud_batch16_wall_ms'] <= 40 else 'not met'})"
+        )
     if args.json:
-        results = {"threads": args.threads, "runs": args.runs, "batch16_runs": args.batch16_runs}
+        results = {
+            "threads": args.threads,
+            "runs": args.runs,
+            "batch16_runs": args.batch16_runs,
+            **comparison,
+        }
         for key, (_, wall_ms, cpu_ms) in zip(
             (
                 "forward_batch1",
