@@ -37,24 +37,37 @@ if AVAILABLE:
     @njit(cache=True, nogil=True)
     def _bucket_order(x: np.ndarray, y: np.ndarray, z: np.ndarray, cells_per_axis: int):
         """Points grouped by the cell of a cells_per_axis³ grid over their bounding box:
-        (order (N,) int64, bucket starts (K + 1,) int64) for the K non-empty cells. Stable, so
-        within a bucket the points keep ascending index order."""
+        (order (N,) int64, bucket starts (K + 1,) int64) for the K non-empty cells. A counting
+        sort, so within a bucket the points keep ascending index order (and it compiles in a
+        fraction of the time argsort takes)."""
         n = len(x)
-        lo = np.array([x.min(), y.min(), z.min()], dtype=np.float64)
-        extent = np.array([x.max(), y.max(), z.max()], dtype=np.float64) - lo
         cell = np.zeros(n, dtype=np.int64)
-        for axis, values in enumerate((x, y, z)):
-            scale = cells_per_axis / extent[axis] if extent[axis] > 0 else 0.0
+        for values in (x, y, z):  # cell = (cx * g + cy) * g + cz
+            lo, hi = values.min(), values.max()
+            scale = cells_per_axis / (np.float64(hi) - np.float64(lo)) if hi > lo else 0.0
             for k in range(n):
-                c = min(int((values[k] - lo[axis]) * scale), cells_per_axis - 1)
+                c = min(int((np.float64(values[k]) - lo) * scale), cells_per_axis - 1)
                 cell[k] = cell[k] * cells_per_axis + c
-        order = np.argsort(cell, kind="mergesort")
-        starts = [0]
-        for k in range(1, n):
-            if cell[order[k]] != cell[order[k - 1]]:
-                starts.append(k)
-        starts.append(n)
-        return order, np.array(starts, dtype=np.int64)
+        num_cells = cells_per_axis**3
+        first = np.zeros(num_cells + 1, dtype=np.int64)
+        for k in range(n):
+            first[cell[k] + 1] += 1
+        num_buckets = 0
+        for c in range(num_cells):
+            num_buckets += first[c + 1] > 0
+            first[c + 1] += first[c]
+        starts = np.empty(num_buckets + 1, dtype=np.int64)
+        bucket = 0
+        for c in range(num_cells):
+            if first[c + 1] > first[c]:
+                starts[bucket] = first[c]
+                bucket += 1
+        starts[num_buckets] = n
+        order = np.empty(n, dtype=np.int64)
+        for k in range(n):
+            order[first[cell[k]]] = k
+            first[cell[k]] += 1
+        return order, starts
 
     @njit(cache=True, nogil=True)
     def _farthest_point_sample_one(x: np.ndarray, y: np.ndarray, z: np.ndarray, chosen: np.ndarray) -> None:
