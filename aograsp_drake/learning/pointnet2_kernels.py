@@ -9,7 +9,8 @@ Numba is missing (or `AOGRASP_DRAKE_NUMBA=0`); the tests hold both to brute-forc
 Squared distances are ((dx·dx + dy·dy) + dz·dz) in float32: Numba's default (no fastmath)
 neither contracts it into fused multiply-adds nor reorders it.
 
-Compiled on first use (~2 s per function) and cached on disk next to this file (or in Numba's
+Compiled on first use (all of them ~9 s on the loaded 2-core development machine, once per
+checkout) and cached on disk next to this file (or in Numba's
 user cache when that is read-only), so later processes load them in milliseconds.
 """
 

@@ -18,7 +18,7 @@ last-ulp difference), and the FPS kernel's parallel argmax breaks *exact* float 
 order rather than by lowest index. Both only matter for exact float ties.
 
 Two implementations of each rule, bitwise identical: compiled loops (`pointnet2_kernels`,
-Numba; the whole geometry of a 4096-point cloud ~3x faster, `benchmarks/predict_speed.py`) when
+Numba; the whole geometry of a 4096-point cloud 5-10x faster, `benchmarks/predict_speed.py`) when
 Numba is importable, else the vectorised NumPy code below. `use_compiled_kernels` says which runs.
 
 Layout: everything is point-major, coordinates (B, N, 3) and features (B, N, C), so that a

@@ -349,7 +349,8 @@ def _in_cloud_groups(function, xyz: torch.Tensor, training: bool) -> torch.Tenso
 
     torch's own intra-op threads meet at a barrier after every operator; on a shared machine a
     descheduled thread stalls the other at each of the forward's hundreds of operators (batch 16
-    at 2 threads: 300-460 ms per cloud on a loaded 2-core machine, against ~40 at 1 thread).
+    at 2 threads on the loaded 2-core development machine: 220-840 ms per cloud that way, 39-79
+    ms as groups, benchmarks/predict_speed.py).
     Independent groups never wait for each other. Batch statistics (training) and gradients
     need the whole batch in one graph, so they take the plain call.
     """
