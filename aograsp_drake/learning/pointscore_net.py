@@ -100,12 +100,14 @@ class _PointwiseStack:
         step = max(1, _INFERENCE_CHUNK_ROWS // max(1, rows_per_item))
         return [slice(start, start + step) for start in range(0, num_items, step)]
 
-    def __call__(self, x: torch.Tensor) -> torch.Tensor:
-        """x (..., C_in) -> (..., C_out)."""
+    def __call__(self, x: torch.Tensor, first_layer: int = 0) -> torch.Tensor:
+        """x (..., C_in) -> (..., C_out); from layer `first_layer` on (eval only) when the
+        caller has applied the earlier ones itself."""
         if self.folded is not None:
-            for weight, bias in self.folded:
+            for weight, bias in self.folded[first_layer:]:
                 x = F.relu_(F.linear(x, weight, bias))
             return x
+        assert first_layer == 0, "layers are only split off in eval mode"
         for conv, bn in self.pairs:
             x = F.relu_(_batch_norm_last_dim(bn, F.linear(x, conv.weight.flatten(1))))
         return x
@@ -150,11 +152,30 @@ class SetAbstraction(nn.Module):
         mlp = _PointwiseStack(self.mlps[0])
         # One gather of [xyz, features] rows; the centre is then subtracted from the xyz part.
         table = torch.cat([xyz, features], dim=-1)
+        if mlp.folded is not None and table.shape[-1] >= mlp.folded[0][0].shape[0]:
+            return self._forward_projected_first(mlp, table, new_xyz, neighbour_idx)
         pieces = []
         for centres in mlp.chunks(new_xyz.shape[1], xyz.shape[0] * self.nsample):
             grouped = ops.gather_rows(table, neighbour_idx[:, centres])  # (B, m, K, 3 + C)
             grouped[..., :3] -= new_xyz[:, centres].unsqueeze(2)
             pieces.append(mlp(grouped).amax(dim=2))
+        return _concat(pieces, dim=1)
+
+    def _forward_projected_first(
+        self, mlp: _PointwiseStack, table: torch.Tensor, new_xyz: torch.Tensor, neighbour_idx: torch.Tensor
+    ) -> torch.Tensor:
+        """Eval, first layer at least as wide in as out: the layer is linear, so
+        W·[xyz_j − c, f_j] + b = (W·[xyz_j, f_j]) − (W_xyz·c − b). Projecting each point once and
+        each centre once, then gathering the projections, does the layer's product on N + M rows
+        instead of M·K (levels 1-3: ~9 % of the forward's FLOPs); float rounding differs only."""
+        weight, bias = mlp.folded[0]
+        projected = F.linear(table, weight)  # (B, N, C1)
+        centre_terms = F.linear(new_xyz, weight[:, :3], -bias)  # (B, M, C1)
+        pieces = []
+        for centres in mlp.chunks(new_xyz.shape[1], table.shape[0] * self.nsample):
+            grouped = ops.gather_rows(projected, neighbour_idx[:, centres])  # (B, m, K, C1)
+            grouped -= centre_terms[:, centres].unsqueeze(2)
+            pieces.append(mlp(F.relu_(grouped), first_layer=1).amax(dim=2))
         return _concat(pieces, dim=1)
 
 
@@ -177,6 +198,19 @@ class FeaturePropagation(nn.Module):
         (B, n, 3) indices and weights -> (B, n, C')."""
         mlp = _PointwiseStack(self.mlp)
         pieces = []
+        if mlp.folded is not None:
+            # The first layer is linear and so is the interpolation: W_c·Σ w_k coarse_k =
+            # Σ w_k (W_c·coarse_k), so the coarse features are projected on their m rows before
+            # being interpolated to the n > m fine points (~12 % of the forward's FLOPs saved).
+            weight, bias = mlp.folded[0]
+            channels = coarse_features.shape[-1]
+            projected = F.linear(coarse_features, weight[:, :channels])  # (B, m, C1)
+            skip_weight = weight[:, channels:].contiguous()
+            for points in mlp.chunks(fine_features.shape[1], fine_features.shape[0]):
+                first = F.linear(fine_features[:, points], skip_weight, bias)
+                first += ops.three_interpolate(projected, nn_idx[:, points], nn_weight[:, points])
+                pieces.append(mlp(F.relu_(first), first_layer=1))
+            return _concat(pieces, dim=1)
         for points in mlp.chunks(fine_features.shape[1], fine_features.shape[0]):
             interpolated = ops.three_interpolate(coarse_features, nn_idx[:, points], nn_weight[:, points])
             pieces.append(mlp(torch.cat([interpolated, fine_features[:, points]], dim=-1)))
@@ -209,18 +243,19 @@ class PointNet2Backbone(nn.Module):
         reference's index ops), so it can be computed separately, e.g. in data-loading workers.
         It runs on the CPU (NumPy inside); the results are moved to xyz's device.
         """
-        levels = []
-        points = xyz.detach().to("cpu", torch.float32)
-        for sa in self.SA_modules:
-            centres = ops.gather_rows(points, ops.farthest_point_sample(points, sa.npoint))
-            neighbour_idx, nn_dist, nn_idx = ops.ball_query_and_three_nn(
-                points, centres, sa.radius, sa.nsample
-            )
-            level = LevelGeometry(
-                points, centres, neighbour_idx, nn_idx, ops.inverse_distance_weights(nn_dist)
-            )
-            levels.append(LevelGeometry(*(tensor.to(xyz.device) for tensor in level)))
-            points = centres
+        sa_modules = list(self.SA_modules)
+        levels = ops.level_geometries(
+            xyz,
+            [sa.npoint for sa in sa_modules],
+            [sa.radius for sa in sa_modules],
+            [sa.nsample for sa in sa_modules],
+        )
+        levels = [
+            LevelGeometry(points, centres, neighbour_idx, nn_idx, ops.inverse_distance_weights(nn_dist))
+            for points, centres, neighbour_idx, nn_dist, nn_idx in levels
+        ]
+        if xyz.device.type != "cpu":
+            levels = [LevelGeometry(*(tensor.to(xyz.device) for tensor in level)) for level in levels]
         return levels
 
     def features_from_geometry(self, xyz: torch.Tensor, levels: Sequence[LevelGeometry]) -> torch.Tensor:
@@ -290,12 +325,49 @@ class PointScoreNet(nn.Module):
         """
         if xyz.ndim != 3 or xyz.shape[-1] != 3:
             raise ValueError(f"xyz must be (B, N, 3), got {tuple(xyz.shape)}")
-        return self.pointnet2(xyz)
+        return _in_cloud_groups(self.pointnet2, xyz, self.training)
 
     def scores_from_features(self, features: torch.Tensor) -> torch.Tensor:
         """Per-point features (B, N, 128) -> scores (B, N) in (0, 1)."""
         return self.point_score(features)
 
+    def _scores(self, xyz: torch.Tensor) -> torch.Tensor:
+        return self.scores_from_features(self.pointnet2(xyz))
+
     def forward(self, xyz: torch.Tensor) -> torch.Tensor:
         """xyz (B, N, 3) float32, mean-centred -> scores (B, N) in (0, 1)."""
-        return self.scores_from_features(self.point_features(xyz))
+        if xyz.ndim != 3 or xyz.shape[-1] != 3:
+            raise ValueError(f"xyz must be (B, N, 3), got {tuple(xyz.shape)}")
+        return _in_cloud_groups(self._scores, xyz, self.training)
+
+
+def _in_cloud_groups(function, xyz: torch.Tensor, training: bool) -> torch.Tensor:
+    """function(xyz) for a batch of clouds; without gradients, in eval mode, with T > 1 torch
+    threads and more than one cloud on the CPU: as T batched calls on groups of clouds at once,
+    each on one thread (every output row depends on its own cloud alone, so the result is the
+    same up to float rounding).
+
+    torch's own intra-op threads meet at a barrier after every operator; on a shared machine a
+    descheduled thread stalls the other at each of the forward's hundreds of operators (batch 16
+    at 2 threads on the loaded 2-core development machine: 220-840 ms per cloud that way, 39-79
+    ms as groups, benchmarks/predict_speed.py).
+    Independent groups never wait for each other. Batch statistics (training) and gradients
+    need the whole batch in one graph, so they take the plain call.
+    """
+    threads = torch.get_num_threads()
+    if training or torch.is_grad_enabled() or threads < 2 or len(xyz) < 2 or xyz.device.type != "cpu":
+        return function(xyz)
+    inference = torch.is_inference_mode_enabled()
+
+    def run(group: torch.Tensor) -> torch.Tensor:
+        # Grad mode and torch's thread count are per thread: the pool threads take the caller's.
+        torch.set_num_threads(1)
+        with torch.inference_mode() if inference else torch.no_grad():
+            return function(group)
+
+    groups = torch.tensor_split(xyz, min(threads, len(xyz)))
+    torch.set_num_threads(1)
+    try:
+        return torch.cat(list(ops.thread_pool(len(groups)).map(run, groups)))
+    finally:
+        torch.set_num_threads(threads)
