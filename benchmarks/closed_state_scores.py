@@ -2,7 +2,7 @@
 clouds, against the cloud's top score, and how far its top-1 point lies from the nearest positive.
 
     python benchmarks/closed_state_scores.py --checkpoint models/aograsp/pointscore.pt \
-        --data /work/data/aograsp_v1 --shards Microwave_6_s00 Microwave_100000_s00 --views 6
+        --data data/aograsp_v1 --shards Microwave_6_s00 Microwave_100000_s00 --views 6
 
 One row per view. No pydrake."""
 

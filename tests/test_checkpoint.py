@@ -22,7 +22,7 @@ pytestmark = pytest.mark.usefixtures("single_torch_thread")
 
 
 # (in, out) channels of each Conv → BN → ReLU layer, from the tables of
-# /work/shared/aograsp_checkpoint_format.md. Layer i has its conv at index 3i and its BN at 3i + 1.
+# ../shared/aograsp_checkpoint_format.md. Layer i has its conv at index 3i and its BN at 3i + 1.
 SPEC_SHARED_MLPS = {
     "pointnet2.SA_modules.0.mlps.0": [(6, 32), (32, 32), (32, 64)],
     "pointnet2.SA_modules.1.mlps.0": [(67, 64), (64, 64), (64, 128)],

@@ -1,6 +1,6 @@
 """A lazy PyTorch Dataset over a generated dataset directory (manifest.json + shards).
 
-    ds = AOGraspDataset("/work/data/aograsp_v1", split="train", mode="finetune")
+    ds = AOGraspDataset("data/aograsp_v1", split="train", mode="finetune")
     ds[0] -> {"points": (4096, 3) float32 camera frame, "heatmap": (4096,) float32,
               "binary": (4096,) float32, "instance": str, "category": str, "state": "closed"|"open"}
     AOGraspDataset(root, split="train", mode="pretrain")[0]

@@ -1,4 +1,4 @@
-"""Training losses of the AO-Grasp point predictor (paper summary: /work/shared/aograsp_paper.md).
+"""Training losses of the AO-Grasp point predictor (paper summary: ../shared/aograsp_paper.md).
 
 Hardest-contrastive loss (Siamese pre-training, also part of the fine-tuning loss). For one
 pair of views v (features f) and v' (features f'), with Z the sampled matched pairs (i in v,

@@ -2,7 +2,7 @@
 
 The module tree mirrors the authors' `Model_PointScore` (attribute names, layer order, shapes)
 so that their published state dict, minus its `siamese_pointnet.*` training-only copy, loads
-with `strict=True`; see /work/shared/aograsp_checkpoint_format.md (our copy of the facts) and
+with `strict=True`; see ../shared/aograsp_checkpoint_format.md (our copy of the facts) and
 `checkpoint.py`. Input: (B, N, 3) float32 camera-frame points in metres, already mean-centred.
 """
 

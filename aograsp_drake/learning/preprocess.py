@@ -1,6 +1,6 @@
 """The authors' inference preprocessing, and scoring a cloud with results in input order.
 
-Reference procedure (see /work/shared/aograsp_checkpoint_format.md): subtract the cloud's mean
+Reference procedure (see ../shared/aograsp_checkpoint_format.md): subtract the cloud's mean
 (computed in float64: the authors' Open3D points are float64), optionally shuffle the points
 with `np.random.seed(0); np.random.shuffle(points)`, cast to float32, run in eval mode.
 
