@@ -18,6 +18,7 @@ from aograsp_drake.perception.downsample import (
 )
 from aograsp_drake.perception.noise import DepthNoiseConfig, apply_depth_noise
 from aograsp_drake.perception.normals import estimate_normals
+from aograsp_drake.perception.occupancy import merge_voxels, occupied_voxels
 from aograsp_drake.perception.segmented_cloud import (
     SegmentedCloud,
     extract_segmented_cloud,
@@ -35,5 +36,7 @@ __all__ = [
     "extract_segmented_cloud",
     "farthest_point_indices",
     "flying_pixel_mask",
+    "merge_voxels",
+    "occupied_voxels",
     "target_label_mask",
 ]

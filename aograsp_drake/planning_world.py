@@ -1,0 +1,170 @@
+"""The planner's collision world: the robot, the static scene it knows, and what the camera saw.
+
+A planning-only model built by `pydrake.planning.RobotDiagramBuilder` and filled by the same
+`plant_assembly.AddPlantContents` as the station (robot, mounted gripper, floor, the object's
+support), checked by Drake's `SceneGraphCollisionChecker` (config and dense edge checks,
+padding, parallel contexts). The perceived scene enters as boxes of `voxel_size` on one body
+welded to the world (`set_obstacle_voxels`, e.g. from `perception.occupied_voxels`): checker
+geometry, replaced per view without rebuilding the model.
+
+The finger bodies ignore the voxels: the pads are meant to touch the part being grasped, and
+the voxels of that part lie exactly where they close. The palm (`robotiq_base`) and every arm
+link must stay clear of them. Configurations are the arm's 7 joint angles; the fingers stay at
+`finger_travel` (0 = fully open, the posture the arm moves and approaches in).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.geometry import Box
+from pydrake.math import RigidTransform
+from pydrake.multibody.tree import SpatialInertia
+from pydrake.planning import BodyShapeDescription, RobotDiagramBuilder, SceneGraphCollisionChecker
+
+from aograsp_drake import gripper_model
+from aograsp_drake.collision_check import planning_contents
+from aograsp_drake.objects import ObjectFiles
+from aograsp_drake.perception.occupancy import merge_voxels
+from aograsp_drake.plant_assembly import GRIPPER, PANDA, AddPlantContents, FilterRobotSelfCollisions
+from aograsp_drake.scenario import Scenario
+
+VOXEL_BODY = "obstacle_voxels"
+_VOXEL_GROUP = "obstacle_voxels"
+FINGER_BODIES = ("left_finger", "right_finger")
+NUM_ARM_JOINTS = 7
+
+
+class PlanningWorld:
+    """Collision checks of the Panda + Robotiq against the floor, the support and voxels."""
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        object_files: ObjectFiles | None,
+        edge_step_size: float = 0.02,
+        env_padding: float = 0.005,
+        finger_travel: float = 0.0,
+    ):
+        if not edge_step_size > 0:
+            raise ValueError(f"edge_step_size must be positive, got {edge_step_size}")
+        if not env_padding >= 0:
+            raise ValueError(f"env_padding must be >= 0, got {env_padding}")
+        builder = RobotDiagramBuilder(time_step=0.0)
+        plant = builder.plant()
+        instances = AddPlantContents(plant, planning_contents(scenario, object_files))
+        # Its own model instance keeps the voxels out of the robot's instances, i.e. environment.
+        voxel_instance = plant.AddModelInstance(VOXEL_BODY)
+        voxel_body = plant.AddRigidBody(VOXEL_BODY, voxel_instance, SpatialInertia.Zero())
+        plant.WeldFrames(plant.world_frame(), voxel_body.body_frame(), RigidTransform())
+        plant.Finalize()
+        # The same self-collision filters as every other plant: overlapping arm spheres,
+        # the gripper with itself (closed fingers), the coupling inside link7's sphere.
+        FilterRobotSelfCollisions(plant, builder.scene_graph())
+        self._diagram = builder.Build()
+        self._plant = plant
+        panda, gripper = instances[PANDA], instances[GRIPPER]
+        self._checker = SceneGraphCollisionChecker(
+            model=self._diagram,
+            robot_model_instances=[panda, gripper],
+            edge_step_size=edge_step_size,
+            env_collision_padding=env_padding,
+            self_collision_padding=0.0,
+        )
+        self._voxel_body = voxel_body
+        for name in FINGER_BODIES:
+            self._checker.SetCollisionFilteredBetween(plant.GetBodyByName(name, gripper), voxel_body, True)
+        self._num_voxels = 0
+        self._num_boxes = 0
+        # Full plant positions are the arm's 7 angles then the two finger travels.
+        lower, upper = plant.GetPositionLowerLimits(), plant.GetPositionUpperLimits()
+        arm_start = plant.GetJointByName("panda_joint1", panda).position_start()
+        if arm_start != 0 or plant.num_positions() != NUM_ARM_JOINTS + 2:
+            raise RuntimeError(f"unexpected planning plant layout: {plant.num_positions()} positions")
+        self._q_lower = lower[:NUM_ARM_JOINTS].copy()
+        self._q_upper = upper[:NUM_ARM_JOINTS].copy()
+        self._q_fingers = np.zeros(plant.num_positions() - NUM_ARM_JOINTS)
+        for name in (gripper_model.LEFT_FINGER_JOINT, gripper_model.RIGHT_FINGER_JOINT):
+            joint = plant.GetJointByName(name, gripper)
+            self._q_fingers[joint.position_start() - NUM_ARM_JOINTS] = finger_travel
+
+    @property
+    def q_lower(self) -> np.ndarray:
+        return self._q_lower.copy()
+
+    @property
+    def q_upper(self) -> np.ndarray:
+        return self._q_upper.copy()
+
+    @property
+    def edge_step_size(self) -> float:
+        return self._checker.edge_step_size()
+
+    @property
+    def num_voxels(self) -> int:
+        return self._num_voxels
+
+    @property
+    def num_boxes(self) -> int:
+        """How many boxes the voxels became in the checker."""
+        return self._num_boxes
+
+    @property
+    def plant(self):
+        """The planning plant (for forward kinematics in the checker's frames)."""
+        return self._plant
+
+    @property
+    def checker(self) -> SceneGraphCollisionChecker:
+        return self._checker
+
+    def full_positions(self, q: np.ndarray) -> np.ndarray:
+        """The plant's positions for arm angles `q`, the fingers at their planning travel."""
+        q = np.asarray(q, dtype=float).reshape(-1)
+        if q.shape != (NUM_ARM_JOINTS,):
+            raise ValueError(f"q must have {NUM_ARM_JOINTS} arm joint angles, got shape {q.shape}")
+        if not np.all(np.isfinite(q)):
+            raise ValueError(f"q must be finite, got {q}")
+        return np.concatenate([q, self._q_fingers])
+
+    def set_obstacle_voxels(self, voxels_W: np.ndarray, voxel_size: float) -> None:
+        """Replaces the obstacles by the cubes of `voxel_size` centred at `voxels_W` (M, 3),
+        cells of the grid with a corner at the world origin (as `occupied_voxels` gives them;
+        other centres snap to the nearest cell).
+
+        The cubes enter the checker merged into fewer boxes of exactly the same volume
+        (`perception.merge_voxels`): Drake adds shapes super-linearly (measured: 400 cubes 10 s,
+        and config checks 4x slower), while a wall of cubes is one box.
+        """
+        voxels_W = np.asarray(voxels_W, dtype=float).reshape(-1, 3)
+        if voxels_W.size and not (voxel_size > 0 and np.isfinite(voxel_size)):
+            raise ValueError(f"voxel_size must be positive, got {voxel_size}")
+        if not np.all(np.isfinite(voxels_W)):
+            raise ValueError("voxels_W must be finite")
+        self._checker.RemoveAllAddedCollisionShapes(_VOXEL_GROUP)
+        self._num_voxels = 0
+        self._num_boxes = 0
+        if voxels_W.size == 0:
+            return
+        centres_W, sizes = merge_voxels(voxels_W, voxel_size)
+        model_instance = self._plant.GetModelInstanceName(self._voxel_body.model_instance())
+        descriptions = [
+            BodyShapeDescription(Box(*size), RigidTransform(p_WB), model_instance, VOXEL_BODY)
+            for p_WB, size in zip(centres_W, sizes)
+        ]
+        self._num_boxes = self._checker.AddCollisionShapes(_VOXEL_GROUP, descriptions)
+        self._num_voxels = len(np.unique(np.round(voxels_W / voxel_size - 0.5).astype(np.int64), axis=0))
+
+    def config_free(self, q: np.ndarray) -> bool:
+        return bool(self._checker.CheckConfigCollisionFree(self.full_positions(q)))
+
+    def configs_free(self, qs) -> list[bool]:
+        full = [self.full_positions(q) for q in qs]
+        return [bool(free) for free in self._checker.CheckConfigsCollisionFree(full)]
+
+    def edge_free(self, q0: np.ndarray, q1: np.ndarray) -> bool:
+        """The straight joint-space segment, checked every `edge_step_size` (ends included)."""
+        return bool(self._checker.CheckEdgeCollisionFree(self.full_positions(q0), self.full_positions(q1)))
+
+    def within_limits(self, q: np.ndarray) -> bool:
+        q = np.asarray(q, dtype=float)
+        return bool(np.all(q >= self._q_lower) and np.all(q <= self._q_upper))

@@ -1,0 +1,111 @@
+"""The planning world: Drake's SceneGraphCollisionChecker over the robot, floor, support and voxels."""
+
+import numpy as np
+import pytest
+
+from aograsp_drake.collision_check import EnvironmentCollisionChecker
+from aograsp_drake.perception.occupancy import merge_voxels
+from aograsp_drake.planning_world import PlanningWorld
+from aograsp_drake.robot_models import PANDA_TUCKED_POSITIONS
+from aograsp_drake.scenario import Scenario
+from aograsp_drake.station import resolve_scenario_object
+
+# Reaches toward the object: the palm 0.33 m in front of the tucked posture's 0.72 m (x, world).
+Q_REACH = np.array([0.0, 0.2, 0.0, -1.6, 0.0, 1.8, 0.785])
+Q_TUCKED = np.array(PANDA_TUCKED_POSITIONS)
+VOXEL = 0.015
+
+
+@pytest.fixture(scope="module")
+def scene():
+    scenario = Scenario()
+    object_files = resolve_scenario_object(scenario)
+    return scenario, object_files, PlanningWorld(scenario, object_files, env_padding=0.005)
+
+
+def _body_point_W(world, q, body, p_BQ=(0.0, 0.0, 0.0)):
+    plant = world.plant
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, world.full_positions(q))
+    return plant.EvalBodyPoseInWorld(context, plant.GetBodyByName(body)) @ np.asarray(p_BQ, float)
+
+
+def _wall(x0, thickness=2):
+    """Voxel centres (on the world grid, as `occupied_voxels` gives) of a wall x0 deep in -x."""
+    i0 = int(np.floor(x0 / VOXEL))
+    i, j, k = np.meshgrid(
+        np.arange(i0 - thickness + 1, i0 + 1), np.arange(-20, 20), np.arange(3, 66), indexing="ij"
+    )
+    return (np.stack([i.ravel(), j.ravel(), k.ravel()], axis=1) + 0.5) * VOXEL
+
+
+def test_agrees_with_environment_checker_on_floor_and_support():
+    scenario = Scenario()
+    object_files = resolve_scenario_object(scenario)
+    world = PlanningWorld(scenario, object_files, env_padding=0.0)
+    reference = EnvironmentCollisionChecker(scenario, object_files)
+    rng = np.random.default_rng(0)
+    qs = rng.uniform(world.q_lower, world.q_upper, size=(150, 7))
+    free = np.array(world.configs_free(qs))
+    expected = np.array([not reference.in_collision(q) for q in qs])
+    # Both outcomes occur, so agreement is not trivial.
+    assert 0 < free.sum() < len(free)
+    np.testing.assert_array_equal(free, expected)
+
+
+def test_voxel_wall_blocks_a_reach_into_it_and_leaves_the_tucked_posture_free(scene):
+    _, _, world = scene
+    world.set_obstacle_voxels(np.zeros((0, 3)), VOXEL)
+    assert world.config_free(Q_REACH) and world.config_free(Q_TUCKED)
+    # The wall stands between the tucked palm (x 0.72) and the reaching palm (x 0.33).
+    assert _body_point_W(world, Q_REACH, "robotiq_base")[0] < 0.45 < _body_point_W(world, Q_TUCKED, "tcp")[0]
+    world.set_obstacle_voxels(_wall(0.5), VOXEL)
+    assert world.num_voxels == len(_wall(0.5)) and world.num_boxes < 5
+    assert not world.config_free(Q_REACH)
+    assert world.config_free(Q_TUCKED)
+    assert not world.edge_free(Q_TUCKED, Q_REACH)
+    # Replacing the voxels removes the old ones.
+    world.set_obstacle_voxels(_wall(0.1), VOXEL)
+    assert world.config_free(Q_REACH)
+    assert world.configs_free([Q_REACH, Q_TUCKED]) == [True, True]
+
+
+def test_fingers_may_touch_voxels_but_not_the_palm(scene):
+    _, _, world = scene
+    pad_W = _body_point_W(world, Q_REACH, "left_finger", (0.0, 0.004, 0.0))
+    world.set_obstacle_voxels(pad_W[None], VOXEL)
+    assert world.config_free(Q_REACH)
+    palm_W = _body_point_W(world, Q_REACH, "robotiq_base", (0.0, 0.0, 0.0635))
+    world.set_obstacle_voxels(palm_W[None], VOXEL)
+    assert not world.config_free(Q_REACH)
+    link_W = _body_point_W(world, Q_REACH, "panda_link5")
+    world.set_obstacle_voxels(link_W[None], VOXEL)
+    assert not world.config_free(Q_REACH)
+
+
+def test_bad_configuration_is_a_one_line_error(scene):
+    _, _, world = scene
+    with pytest.raises(ValueError, match="finite"):
+        world.config_free(np.full(7, np.nan))
+    with pytest.raises(ValueError, match="7 arm joint"):
+        world.config_free(np.zeros(6))
+
+
+def test_merged_boxes_cover_exactly_the_voxels():
+    rng = np.random.default_rng(1)
+    cells = np.unique(rng.integers(0, 8, size=(300, 3)), axis=0)
+    centres, sizes = merge_voxels((cells + 0.5) * VOXEL, VOXEL)
+    assert len(centres) < len(cells)
+    lo = np.round((centres - sizes / 2) / VOXEL).astype(int)
+    hi = np.round((centres + sizes / 2) / VOXEL).astype(int)
+    covered = np.concatenate(
+        [
+            np.stack(
+                np.meshgrid(*[np.arange(lo_i[a], hi_i[a]) for a in range(3)], indexing="ij"), -1
+            ).reshape(-1, 3)
+            for lo_i, hi_i in zip(lo, hi)
+        ]
+    )
+    # No cell twice (boxes do not overlap) and exactly the input cells.
+    assert len(covered) == len(cells)
+    np.testing.assert_array_equal(np.unique(covered, axis=0), cells)
