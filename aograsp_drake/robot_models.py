@@ -33,6 +33,10 @@ PANDA_HOME_POSITIONS = (0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785)
 PANDA_TUCKED_POSITIONS = (0.0, -1.3, 0.0, -2.9, 0.0, 2.0, 0.785)
 # Torque limits of the real arm (N m), also in the URDF's <limit effort>.
 PANDA_TORQUE_LIMITS = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
+# Franka's published joint velocity (rad/s, also the URDF's <limit velocity>) and acceleration
+# (rad/s^2) limits: what planned trajectories stay within.
+PANDA_VELOCITY_LIMITS = (2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61)
+PANDA_ACCELERATION_LIMITS = (15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0)
 
 _HAND_LINKS = {"panda_hand", "panda_hand_tcp", "panda_leftfinger", "panda_rightfinger"}
 

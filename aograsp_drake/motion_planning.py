@@ -1,0 +1,271 @@
+"""Collision-free joint paths for the Panda in a `PlanningWorld`, and their timing.
+
+`plan_joint_path` takes the straight joint-space segment when Drake's dense edge check passes,
+else runs OMPL's RRT-Connect in the 7-D joint box (states checked by `world.config_free`,
+motions by `world.edge_free`: Drake's own dense check in C++, every `edge_step_size`), then
+shortens the path by random shortcuts that are themselves edge-checked. A query that cannot be
+solved returns a reason string, never raises: `start_in_collision`, `goal_in_collision`,
+`planning_timeout`.
+
+`time_parameterize` times the waypoints with a synchronised trapezoidal velocity profile per
+segment (rest at each waypoint), within per-joint velocity and acceleration limits. Not Toppra:
+Toppra needs a smooth path, and a spline through the waypoints leaves the straight segments
+that were collision-checked; resting at the few waypoints that survive shortcutting keeps the
+executed path exactly the checked one.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import time
+
+import numpy as np
+from pydrake.trajectories import PiecewisePolynomial
+
+from aograsp_drake.planning_world import NUM_ARM_JOINTS, PlanningWorld
+from aograsp_drake.robot_models import PANDA_ACCELERATION_LIMITS, PANDA_VELOCITY_LIMITS
+
+START_IN_COLLISION = "start_in_collision"
+GOAL_IN_COLLISION = "goal_in_collision"
+PLANNING_TIMEOUT = "planning_timeout"
+
+_ompl_seed: int | None = None
+
+
+@dc.dataclass
+class JointPath:
+    """A collision-free joint path: consecutive waypoints are joined by checked straight edges."""
+
+    waypoints: np.ndarray  # (K, 7), waypoints[0] = q_start, waypoints[-1] = q_goal exactly
+    method: str  # "straight" or "rrt_connect"
+    planning_time_s: float
+    raw_waypoints: int  # waypoints of the planner's path before shortcutting
+
+    def length(self) -> float:
+        return float(np.linalg.norm(np.diff(self.waypoints, axis=0), axis=1).sum())
+
+
+def _checked_q(world: PlanningWorld, q: np.ndarray, name: str) -> np.ndarray:
+    q = np.asarray(q, dtype=float).reshape(-1)
+    if q.shape != (NUM_ARM_JOINTS,):
+        raise ValueError(f"{name} must have {NUM_ARM_JOINTS} joint angles, got shape {q.shape}")
+    if not np.all(np.isfinite(q)):
+        raise ValueError(f"{name} must be finite, got {q}")
+    outside = np.flatnonzero((q < world.q_lower) | (q > world.q_upper))
+    if outside.size:
+        i = outside[0]
+        raise ValueError(
+            f"{name}[{i}] = {q[i]:.4f} is outside the joint limits [{world.q_lower[i]:.4f}, {world.q_upper[i]:.4f}]"
+        )
+    return q
+
+
+def plan_joint_path(
+    world: PlanningWorld,
+    q_start: np.ndarray,
+    q_goal: np.ndarray,
+    timeout_s: float = 1.0,
+    seed: int = 0,
+    shortcut_iterations: int = 100,
+    num_searches: int = 3,
+) -> JointPath | str:
+    """A collision-free path from `q_start` to `q_goal`, or the reason there is none.
+
+    Up to `num_searches` RRT-Connect searches run within `timeout_s` in all and the shortest
+    shortcut path is kept: one search's path can wander far in the joint box (measured on the
+    test query: 2 to 7 rad after shortcutting, against 1 rad straight), and a search takes
+    about 0.1 s. Each found path gets `shortcut_iterations` random shortcuts. `seed` drives the
+    shortcuts, and OMPL's sampler on the process's first query (see `_rrt_connect`).
+    Non-finite or out-of-limit ends are a ValueError: the caller's bug, not a planning outcome.
+    """
+    if not (timeout_s > 0 and np.isfinite(timeout_s)):
+        raise ValueError(f"timeout_s must be positive, got {timeout_s}")
+    t0 = time.perf_counter()
+    q_start = _checked_q(world, q_start, "q_start")
+    q_goal = _checked_q(world, q_goal, "q_goal")
+    if not world.config_free(q_start):
+        return START_IN_COLLISION
+    if not world.config_free(q_goal):
+        return GOAL_IN_COLLISION
+    if world.edge_free(q_start, q_goal):
+        return JointPath(np.stack([q_start, q_goal]), "straight", time.perf_counter() - t0, 2)
+    rng = np.random.default_rng(seed)
+    best = None
+    for search in range(max(int(num_searches), 1)):
+        remaining = timeout_s - (time.perf_counter() - t0)
+        if search > 0 and remaining <= 0:
+            break
+        raw = _rrt_connect(world, q_start, q_goal, max(remaining, 1e-3), seed)
+        if raw is None:
+            continue
+        waypoints = shortcut(world, raw, rng, shortcut_iterations)
+        candidate = JointPath(waypoints, "rrt_connect", 0.0, len(raw))
+        if best is None or candidate.length() < best.length():
+            best = candidate
+    if best is None:
+        return PLANNING_TIMEOUT
+    best.planning_time_s = time.perf_counter() - t0
+    return best
+
+
+def _rrt_connect(
+    world: PlanningWorld, q_start: np.ndarray, q_goal: np.ndarray, timeout_s: float, seed: int
+) -> np.ndarray | None:
+    from ompl import base as ob
+    from ompl import geometric as og
+    from ompl import util as ou
+
+    global _ompl_seed
+    ou.setLogLevel(ou.LOG_WARN)
+    # OMPL seeds every sampler from one global generator that can be seeded once, before its
+    # first use (later seeds only print an error, and 0 is refused). So the first query of a
+    # process fixes the seed: a process's sequence of queries is repeatable, a single query
+    # inside it depends on the queries before it.
+    if _ompl_seed is None:
+        _ompl_seed = int(seed) + 1
+        ou.RNG.setSeed(_ompl_seed)
+    space = ob.RealVectorStateSpace(NUM_ARM_JOINTS)
+    bounds = ob.RealVectorBounds(NUM_ARM_JOINTS)
+    for i, (lower, upper) in enumerate(zip(world.q_lower, world.q_upper)):
+        bounds.setLow(i, float(lower))
+        bounds.setHigh(i, float(upper))
+    space.setBounds(bounds)
+    setup = og.SimpleSetup(space)
+    info = setup.getSpaceInformation()
+
+    def to_q(state) -> np.ndarray:
+        return np.array([state[i] for i in range(NUM_ARM_JOINTS)])
+
+    setup.setStateValidityChecker(lambda state: world.config_free(to_q(state)))
+
+    class _DrakeEdgeValidator(ob.MotionValidator):
+        """Motions checked by Drake's dense edge check instead of OMPL's per-state callbacks."""
+
+        def checkMotion(self, state_a, state_b, *_):
+            return world.edge_free(to_q(state_a), to_q(state_b))
+
+    validator = _DrakeEdgeValidator(info)
+    info.setMotionValidator(validator)
+    start, goal = space.allocState(), space.allocState()
+    for i in range(NUM_ARM_JOINTS):
+        start[i], goal[i] = float(q_start[i]), float(q_goal[i])
+    setup.setStartAndGoalStates(start, goal)
+    setup.setPlanner(og.RRTConnect(info))
+    setup.solve(float(timeout_s))
+    if not setup.haveExactSolutionPath():
+        return None
+    path = setup.getSolutionPath()
+    waypoints = np.array([to_q(path.getState(i)) for i in range(path.getStateCount())])
+    # OMPL's copies of the ends are exact already; pin them so callers can rely on it.
+    waypoints[0], waypoints[-1] = q_start, q_goal
+    return waypoints
+
+
+def shortcut(
+    world: PlanningWorld, waypoints: np.ndarray, rng: np.random.Generator, iterations: int
+) -> np.ndarray:
+    """Random shortcuts between two points anywhere on the path (not only waypoints), kept
+    when their straight edge is free. Ends stay exactly where they are."""
+    # Greedy vertex skipping first: the random cuts then work on the few corners that matter.
+    path = _drop_collinear(world, np.array(waypoints, dtype=float))
+    for _ in range(iterations):
+        if len(path) < 3:
+            break
+        lengths = np.linalg.norm(np.diff(path, axis=0), axis=1)
+        cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
+        if cumulative[-1] <= 0:
+            break
+        s_a, s_b = np.sort(rng.uniform(0.0, cumulative[-1], size=2))
+        i_a = min(int(np.searchsorted(cumulative, s_a, side="right")) - 1, len(path) - 2)
+        i_b = min(int(np.searchsorted(cumulative, s_b, side="right")) - 1, len(path) - 2)
+        if i_a == i_b:
+            continue  # on one segment already: nothing to cut
+        q_a = _point_on_segment(path, cumulative, lengths, i_a, s_a)
+        q_b = _point_on_segment(path, cumulative, lengths, i_b, s_b)
+        # The pieces left of the two cut segments are checked too: a dense check samples a
+        # sub-segment at other points than the whole, so "part of a free edge" is not proof.
+        if (
+            world.edge_free(q_a, q_b)
+            and world.edge_free(path[i_a], q_a)
+            and world.edge_free(q_b, path[i_b + 1])
+        ):
+            path = np.concatenate([path[: i_a + 1], [q_a, q_b], path[i_b + 1 :]])
+            path = _drop_repeats(path)
+    return _drop_collinear(world, path)
+
+
+def _point_on_segment(path, cumulative, lengths, i, s):
+    fraction = 0.0 if lengths[i] <= 0 else (s - cumulative[i]) / lengths[i]
+    return path[i] + fraction * (path[i + 1] - path[i])
+
+
+def _drop_repeats(path: np.ndarray, tol: float = 1e-9) -> np.ndarray:
+    keep = np.ones(len(path), dtype=bool)
+    keep[1:] = np.linalg.norm(np.diff(path, axis=0), axis=1) > tol
+    keep[-1] = True
+    return path[keep]
+
+
+def _drop_collinear(world: PlanningWorld, path: np.ndarray) -> np.ndarray:
+    """Removes waypoints whose neighbours see each other (fewer rests when executed)."""
+    kept = [path[0]]
+    i = 0
+    while i < len(path) - 1:
+        j = len(path) - 1
+        while j > i + 1 and not world.edge_free(path[i], path[j]):
+            j -= 1
+        kept.append(path[j])
+        i = j
+    return np.array(kept)
+
+
+def time_parameterize(
+    waypoints: np.ndarray,
+    v_max: np.ndarray | float = PANDA_VELOCITY_LIMITS,
+    a_max: np.ndarray | float = PANDA_ACCELERATION_LIMITS,
+) -> PiecewisePolynomial:
+    """q(t) through `waypoints` (K, n), at rest at each, each segment a straight line timed by
+    the fastest synchronised trapezoidal profile within |q̇_i| <= v_max_i, |q̈_i| <= a_max_i.
+
+    Returned as a cubic-Hermite PiecewisePolynomial with knots at the profile's phase changes:
+    each phase is quadratic in t, which a cubic Hermite through its end values and slopes
+    reproduces exactly.
+    """
+    waypoints = np.asarray(waypoints, dtype=float)
+    if waypoints.ndim != 2 or len(waypoints) < 1:
+        raise ValueError(f"waypoints must be K x n, got shape {waypoints.shape}")
+    if not np.all(np.isfinite(waypoints)):
+        raise ValueError("waypoints must be finite")
+    n = waypoints.shape[1]
+    v_max = np.broadcast_to(np.asarray(v_max, dtype=float), (n,))
+    a_max = np.broadcast_to(np.asarray(a_max, dtype=float), (n,))
+    if not (np.all(v_max > 0) and np.all(a_max > 0)):
+        raise ValueError("v_max and a_max must be positive")
+    waypoints = _drop_repeats(waypoints) if len(waypoints) > 1 else waypoints
+    if len(waypoints) == 1:
+        return PiecewisePolynomial(waypoints[0])
+    breaks, samples, slopes = [0.0], [waypoints[0]], [np.zeros(n)]
+    for q0, q1 in zip(waypoints[:-1], waypoints[1:]):
+        delta = q1 - q0
+        moving = np.abs(delta) > 0
+        # Limits on the segment's scalar s in [0, 1], q = q0 + s delta.
+        sd_max = np.min(v_max[moving] / np.abs(delta[moving]))
+        sdd_max = np.min(a_max[moving] / np.abs(delta[moving]))
+        t_ramp = sd_max / sdd_max
+        if sdd_max * t_ramp**2 >= 1.0:  # triangle: never reaches the cruise speed
+            t_ramp = np.sqrt(1.0 / sdd_max)
+            sd_peak, t_cruise = sdd_max * t_ramp, 0.0
+        else:
+            sd_peak = sd_max
+            t_cruise = (1.0 - sdd_max * t_ramp**2) / sd_max
+        s_ramp = 0.5 * sdd_max * t_ramp**2
+        t = breaks[-1]
+        phases = [(t + t_ramp, s_ramp, sd_peak)]
+        if t_cruise > 1e-12:
+            phases.append((t + t_ramp + t_cruise, 1.0 - s_ramp, sd_peak))
+        phases.append((t + 2 * t_ramp + t_cruise, 1.0, 0.0))
+        for t_knot, s, sd in phases:
+            breaks.append(t_knot)
+            samples.append(q1 if s == 1.0 else q0 + s * delta)
+            slopes.append(sd * delta)
+    return PiecewisePolynomial.CubicHermite(breaks, np.array(samples).T, np.array(slopes).T)
