@@ -3,9 +3,8 @@
 A planning-only model built by `pydrake.planning.RobotDiagramBuilder` and filled by the same
 `plant_assembly.AddPlantContents` as the station (robot, mounted gripper, floor, the object's
 support), checked by Drake's `SceneGraphCollisionChecker` (config and dense edge checks,
-padding, parallel contexts). The perceived scene enters as boxes of `voxel_size` on one body
-welded to the world (`set_obstacle_voxels`, e.g. from `perception.occupied_voxels`): checker
-geometry, replaced per view without rebuilding the model.
+padding, parallel contexts). The perceived scene enters as boxes on one body welded to the
+world (`set_obstacle_voxels`, e.g. from `perception.occupied_voxels`), replaced per view.
 
 The finger bodies ignore the voxels: the pads are meant to touch the part being grasped, and
 the voxels of that part lie exactly where they close. The palm (`robotiq_base`) and every arm
@@ -16,10 +15,10 @@ link must stay clear of them. Configurations are the arm's 7 joint angles; the f
 from __future__ import annotations
 
 import numpy as np
-from pydrake.geometry import Box
+from pydrake.geometry import Box, ProximityProperties
 from pydrake.math import RigidTransform
 from pydrake.multibody.tree import SpatialInertia
-from pydrake.planning import BodyShapeDescription, RobotDiagramBuilder, SceneGraphCollisionChecker
+from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
 
 from aograsp_drake import gripper_model
 from aograsp_drake.collision_check import planning_contents
@@ -29,7 +28,6 @@ from aograsp_drake.plant_assembly import GRIPPER, PANDA, AddPlantContents, Filte
 from aograsp_drake.scenario import Scenario
 
 VOXEL_BODY = "obstacle_voxels"
-_VOXEL_GROUP = "obstacle_voxels"
 FINGER_BODIES = ("left_finger", "right_finger")
 NUM_ARM_JOINTS = 7
 
@@ -49,13 +47,33 @@ class PlanningWorld:
             raise ValueError(f"edge_step_size must be positive, got {edge_step_size}")
         if not env_padding >= 0:
             raise ValueError(f"env_padding must be >= 0, got {env_padding}")
+        self._contents = planning_contents(scenario, object_files)
+        self._edge_step_size = float(edge_step_size)
+        self._env_padding = float(env_padding)
+        self._finger_travel = float(finger_travel)
+        self._num_voxels = 0
+        self._build(np.zeros((0, 3)), np.zeros((0, 3)))
+
+    def _build(self, centres_W: np.ndarray, sizes: np.ndarray) -> None:
+        """The model and its checker, the obstacle boxes registered on the voxel body.
+
+        Rebuilt per set of voxels rather than edited with the checker's
+        AddCollisionShapeToBody / RemoveAllAddedCollisionShapes: measured on a rendered view of
+        the default scene (11035 voxels -> 214 boxes), adding the boxes to a built checker took
+        1.2 s, rebuilding the model with them 0.18 s.
+        """
         builder = RobotDiagramBuilder(time_step=0.0)
         plant = builder.plant()
-        instances = AddPlantContents(plant, planning_contents(scenario, object_files))
+        instances = AddPlantContents(plant, self._contents)
         # Its own model instance keeps the voxels out of the robot's instances, i.e. environment.
         voxel_instance = plant.AddModelInstance(VOXEL_BODY)
         voxel_body = plant.AddRigidBody(VOXEL_BODY, voxel_instance, SpatialInertia.Zero())
         plant.WeldFrames(plant.world_frame(), voxel_body.body_frame(), RigidTransform())
+        properties = ProximityProperties()
+        for i, (p_WB, size) in enumerate(zip(centres_W, sizes)):
+            plant.RegisterCollisionGeometry(
+                voxel_body, RigidTransform(p_WB), Box(*size), f"voxels_{i}", properties
+            )
         plant.Finalize()
         # The same self-collision filters as every other plant: overlapping arm spheres,
         # the gripper with itself (closed fingers), the coupling inside link7's sphere.
@@ -66,15 +84,13 @@ class PlanningWorld:
         self._checker = SceneGraphCollisionChecker(
             model=self._diagram,
             robot_model_instances=[panda, gripper],
-            edge_step_size=edge_step_size,
-            env_collision_padding=env_padding,
+            edge_step_size=self._edge_step_size,
+            env_collision_padding=self._env_padding,
             self_collision_padding=0.0,
         )
-        self._voxel_body = voxel_body
         for name in FINGER_BODIES:
             self._checker.SetCollisionFilteredBetween(plant.GetBodyByName(name, gripper), voxel_body, True)
-        self._num_voxels = 0
-        self._num_boxes = 0
+        self._num_boxes = len(centres_W)
         # Full plant positions are the arm's 7 angles then the two finger travels.
         lower, upper = plant.GetPositionLowerLimits(), plant.GetPositionUpperLimits()
         arm_start = plant.GetJointByName("panda_joint1", panda).position_start()
@@ -85,7 +101,7 @@ class PlanningWorld:
         self._q_fingers = np.zeros(plant.num_positions() - NUM_ARM_JOINTS)
         for name in (gripper_model.LEFT_FINGER_JOINT, gripper_model.RIGHT_FINGER_JOINT):
             joint = plant.GetJointByName(name, gripper)
-            self._q_fingers[joint.position_start() - NUM_ARM_JOINTS] = finger_travel
+            self._q_fingers[joint.position_start() - NUM_ARM_JOINTS] = self._finger_travel
 
     @property
     def q_lower(self) -> np.ndarray:
@@ -131,28 +147,24 @@ class PlanningWorld:
         cells of the grid with a corner at the world origin (as `occupied_voxels` gives them;
         other centres snap to the nearest cell).
 
-        The cubes enter the checker merged into fewer boxes of exactly the same volume
-        (`perception.merge_voxels`): Drake adds shapes super-linearly (measured: 400 cubes 10 s,
-        and config checks 4x slower), while a wall of cubes is one box.
+        The cubes enter the model merged into fewer boxes of exactly the same volume
+        (`perception.merge_voxels`): Drake's cost grows faster than linearly in the number of
+        shapes (measured: 2000 cubes take 7 s to build and slow config checks 15x), while a
+        wall of cubes is one box. The model and checker are rebuilt (see `_build`), so
+        `plant` and `checker` are new objects afterwards.
         """
         voxels_W = np.asarray(voxels_W, dtype=float).reshape(-1, 3)
         if voxels_W.size and not (voxel_size > 0 and np.isfinite(voxel_size)):
             raise ValueError(f"voxel_size must be positive, got {voxel_size}")
         if not np.all(np.isfinite(voxels_W)):
             raise ValueError("voxels_W must be finite")
-        self._checker.RemoveAllAddedCollisionShapes(_VOXEL_GROUP)
-        self._num_voxels = 0
-        self._num_boxes = 0
-        if voxels_W.size == 0:
-            return
-        centres_W, sizes = merge_voxels(voxels_W, voxel_size)
-        model_instance = self._plant.GetModelInstanceName(self._voxel_body.model_instance())
-        descriptions = [
-            BodyShapeDescription(Box(*size), RigidTransform(p_WB), model_instance, VOXEL_BODY)
-            for p_WB, size in zip(centres_W, sizes)
-        ]
-        self._num_boxes = self._checker.AddCollisionShapes(_VOXEL_GROUP, descriptions)
-        self._num_voxels = len(np.unique(np.round(voxels_W / voxel_size - 0.5).astype(np.int64), axis=0))
+        centres_W, sizes = merge_voxels(voxels_W, voxel_size) if voxels_W.size else (voxels_W, voxels_W)
+        self._build(centres_W, sizes)
+        self._num_voxels = (
+            len(np.unique(np.round(voxels_W / voxel_size - 0.5).astype(np.int64), axis=0))
+            if voxels_W.size
+            else 0
+        )
 
     def config_free(self, q: np.ndarray) -> bool:
         return bool(self._checker.CheckConfigCollisionFree(self.full_positions(q)))

@@ -109,3 +109,15 @@ def test_merged_boxes_cover_exactly_the_voxels():
     # No cell twice (boxes do not overlap) and exactly the input cells.
     assert len(covered) == len(cells)
     np.testing.assert_array_equal(np.unique(covered, axis=0), cells)
+
+
+def test_closed_fingers_are_not_a_self_collision():
+    from aograsp_drake.gripper_model import MAX_TRAVEL
+
+    scenario = Scenario()
+    closed = PlanningWorld(scenario, resolve_scenario_object(scenario), finger_travel=MAX_TRAVEL)
+    assert closed.config_free(Q_TUCKED) and closed.config_free(Q_REACH)
+    # The fingers really are closed: the pads 1 mm apart.
+    left = _body_point_W(closed, Q_REACH, "left_finger")
+    right = _body_point_W(closed, Q_REACH, "right_finger")
+    assert np.linalg.norm(left - right) < 0.01
