@@ -23,6 +23,8 @@ def main():
     parser.add_argument("--set", action="append", default=[])
     parser.add_argument("--voxel-size", type=float, default=0.015)
     parser.add_argument("--occupied-depth", type=float, default=0.05)
+    # A posture reaching toward the object: the palm 0.33 m in front of the start's 0.72 m.
+    parser.add_argument("--goal", type=float, nargs=7, default=[0.0, 0.2, 0.0, -1.6, 0.0, 1.8, 0.785])
     args = parser.parse_args()
     scenario = load_scenario(args.scenario, args.set)
     object_files = resolve_scenario_object(scenario)
@@ -62,8 +64,8 @@ def main():
         f"config checks {rate:.0f}/s serial, {rate_batched:.0f}/s batched; random free {np.mean(free):.2f}"
     )
     q_start = np.asarray(scenario.robot.initial_positions)
-    q_reach = np.array([0.0, 0.2, 0.0, -1.6, 0.0, 1.8, 0.785])
-    print("start free", world.config_free(q_start), "reach free", world.config_free(q_reach))
+    q_reach = np.array(args.goal)
+    print("start free", world.config_free(q_start), "goal free", world.config_free(q_reach))
     for seed in range(5):
         result = plan_joint_path(world, q_start, q_reach, timeout_s=2.0, seed=seed)
         if isinstance(result, JointPath):

@@ -109,3 +109,19 @@ def test_occupied_voxels_drops_non_finite_points_and_duplicates():
 def test_occupancy_module_does_not_import_pydrake():
     code = "import sys, aograsp_drake.perception.occupancy; sys.exit('pydrake' in sys.modules)"
     assert subprocess.run([sys.executable, "-c", code]).returncode == 0
+
+
+def test_empty_or_all_robot_image_gives_no_voxels():
+    system = ObstacleVoxelizer(CAMERA_INFO, [ROBOT], VOXEL, DEPTH, MIN_Z)
+    context = system.CreateDefaultContext()
+    depth, label = _images()
+    system.GetInputPort("camera_pose").FixValue(context, X_WB)
+    system.GetInputPort("label_image").FixValue(context, label)
+    empty = ImageDepth32F(WIDTH, HEIGHT)
+    empty.mutable_data[:] = np.inf  # nothing within range
+    system.GetInputPort("depth_image").FixValue(context, empty)
+    assert system.GetOutputPort("voxels_W").Eval(context).shape == (0, 3)
+    label.mutable_data[:] = ROBOT
+    system.GetInputPort("depth_image").FixValue(context, depth)
+    system.GetInputPort("label_image").FixValue(context, label)
+    assert system.GetOutputPort("voxels_W").Eval(context).shape == (0, 3)
