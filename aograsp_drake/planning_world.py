@@ -3,13 +3,14 @@
 A planning-only model built by `pydrake.planning.RobotDiagramBuilder` and filled by the same
 `plant_assembly.AddPlantContents` as the station (robot, mounted gripper, floor, the object's
 support), checked by Drake's `SceneGraphCollisionChecker` (config and dense edge checks,
-padding, parallel contexts). The perceived scene enters as boxes on one body welded to the
+padding, parallel contexts). The perceived scene enters as boxes on two bodies welded to the
 world (`set_obstacle_voxels`, e.g. from `perception.occupied_voxels`), replaced per view.
 
-The finger bodies ignore the voxels: the pads are meant to touch the part being grasped, and
-the voxels of that part lie exactly where they close. The palm (`robotiq_base`) and every arm
-link must stay clear of them. Configurations are the arm's 7 joint angles; the fingers stay at
-`finger_travel` (0 = fully open, the posture the arm moves and approaches in).
+The finger bodies may touch the voxels (all of them, or those near a given grasp point): the
+pads are meant to touch the part being grasped, and the voxels of that part lie exactly where
+they close. The palm (`robotiq_base`) and every arm link must stay clear of every voxel.
+Configurations are the arm's 7 joint angles; the fingers stay at `finger_travel` (0 = fully
+open, the posture the arm moves and approaches in).
 """
 
 from __future__ import annotations
@@ -28,6 +29,8 @@ from aograsp_drake.plant_assembly import GRIPPER, PANDA, AddPlantContents, Filte
 from aograsp_drake.scenario import Scenario
 
 VOXEL_BODY = "obstacle_voxels"
+# The voxels the fingers may touch (all of them, or those near the grasp point).
+TOUCHABLE_VOXEL_BODY = "touchable_voxels"
 FINGER_BODIES = ("left_finger", "right_finger")
 NUM_ARM_JOINTS = 7
 
@@ -52,9 +55,9 @@ class PlanningWorld:
         self._env_padding = float(env_padding)
         self._finger_travel = float(finger_travel)
         self._num_voxels = 0
-        self._build(np.zeros((0, 3)), np.zeros((0, 3)))
+        self._build({})
 
-    def _build(self, centres_W: np.ndarray, sizes: np.ndarray) -> None:
+    def _build(self, boxes: dict[str, tuple[np.ndarray, np.ndarray]]) -> None:
         """The model and its checker, the obstacle boxes registered on the voxel body.
 
         Rebuilt per set of voxels rather than edited with the checker's
@@ -65,15 +68,19 @@ class PlanningWorld:
         builder = RobotDiagramBuilder(time_step=0.0)
         plant = builder.plant()
         instances = AddPlantContents(plant, self._contents)
-        # Its own model instance keeps the voxels out of the robot's instances, i.e. environment.
+        # Their own model instance keeps the voxels out of the robot's instances: environment.
         voxel_instance = plant.AddModelInstance(VOXEL_BODY)
-        voxel_body = plant.AddRigidBody(VOXEL_BODY, voxel_instance, SpatialInertia.Zero())
-        plant.WeldFrames(plant.world_frame(), voxel_body.body_frame(), RigidTransform())
         properties = ProximityProperties()
-        for i, (p_WB, size) in enumerate(zip(centres_W, sizes)):
-            plant.RegisterCollisionGeometry(
-                voxel_body, RigidTransform(p_WB), Box(*size), f"voxels_{i}", properties
-            )
+        voxel_bodies = {}
+        for name in (VOXEL_BODY, TOUCHABLE_VOXEL_BODY):
+            body = plant.AddRigidBody(name, voxel_instance, SpatialInertia.Zero())
+            plant.WeldFrames(plant.world_frame(), body.body_frame(), RigidTransform())
+            centres_W, sizes = boxes.get(name, (np.zeros((0, 3)), np.zeros((0, 3))))
+            for i, (p_WB, size) in enumerate(zip(centres_W, sizes)):
+                plant.RegisterCollisionGeometry(
+                    body, RigidTransform(p_WB), Box(*size), f"{name}_{i}", properties
+                )
+            voxel_bodies[name] = body
         plant.Finalize()
         # The same self-collision filters as every other plant: overlapping arm spheres,
         # the gripper with itself (closed fingers), the coupling inside link7's sphere.
@@ -89,8 +96,10 @@ class PlanningWorld:
             self_collision_padding=0.0,
         )
         for name in FINGER_BODIES:
-            self._checker.SetCollisionFilteredBetween(plant.GetBodyByName(name, gripper), voxel_body, True)
-        self._num_boxes = len(centres_W)
+            self._checker.SetCollisionFilteredBetween(
+                plant.GetBodyByName(name, gripper), voxel_bodies[TOUCHABLE_VOXEL_BODY], True
+            )
+        self._num_boxes = sum(len(centres) for centres, _ in boxes.values())
         # Full plant positions are the arm's 7 angles then the two finger travels.
         lower, upper = plant.GetPositionLowerLimits(), plant.GetPositionUpperLimits()
         arm_start = plant.GetJointByName("panda_joint1", panda).position_start()
@@ -142,29 +151,47 @@ class PlanningWorld:
             raise ValueError(f"q must be finite, got {q}")
         return np.concatenate([q, self._q_fingers])
 
-    def set_obstacle_voxels(self, voxels_W: np.ndarray, voxel_size: float) -> None:
+    def set_obstacle_voxels(
+        self,
+        voxels_W: np.ndarray,
+        voxel_size: float,
+        p_WGrasp: np.ndarray | None = None,
+        touch_radius: float = 0.05,
+    ) -> None:
         """Replaces the obstacles by the cubes of `voxel_size` centred at `voxels_W` (M, 3),
         cells of the grid with a corner at the world origin (as `occupied_voxels` gives them;
         other centres snap to the nearest cell).
 
+        The fingers may touch every voxel, or with `p_WGrasp` only those whose centre lies
+        within `touch_radius` of it (the part being grasped); the palm and the arm touch none.
+
         The cubes enter the model merged into fewer boxes of exactly the same volume
         (`perception.merge_voxels`): Drake's cost grows faster than linearly in the number of
-        shapes (measured: 2000 cubes take 7 s to build and slow config checks 15x), while a
-        wall of cubes is one box. The model and checker are rebuilt (see `_build`), so
-        `plant` and `checker` are new objects afterwards.
+        shapes (measured: 2000 cubes take 7 s to build, and config checks run 15x slower than
+        with 400), while a wall of cubes is one box. The model and checker are rebuilt (see
+        `_build`), so `plant` and `checker` are new objects afterwards.
         """
         voxels_W = np.asarray(voxels_W, dtype=float).reshape(-1, 3)
         if voxels_W.size and not (voxel_size > 0 and np.isfinite(voxel_size)):
             raise ValueError(f"voxel_size must be positive, got {voxel_size}")
         if not np.all(np.isfinite(voxels_W)):
             raise ValueError("voxels_W must be finite")
-        centres_W, sizes = merge_voxels(voxels_W, voxel_size) if voxels_W.size else (voxels_W, voxels_W)
-        self._build(centres_W, sizes)
-        self._num_voxels = (
-            len(np.unique(np.round(voxels_W / voxel_size - 0.5).astype(np.int64), axis=0))
-            if voxels_W.size
-            else 0
-        )
+        if voxels_W.size:
+            cells = np.unique(np.round(voxels_W / voxel_size - 0.5).astype(np.int64), axis=0)
+            voxels_W = (cells + 0.5) * voxel_size
+        touchable = np.ones(len(voxels_W), dtype=bool)
+        if p_WGrasp is not None:
+            p_WGrasp = np.asarray(p_WGrasp, dtype=float).reshape(3)
+            if not np.all(np.isfinite(p_WGrasp)):
+                raise ValueError(f"p_WGrasp must be finite, got {p_WGrasp}")
+            touchable = np.linalg.norm(voxels_W - p_WGrasp, axis=1) <= touch_radius
+        boxes = {
+            name: merge_voxels(voxels_W[mask], voxel_size)
+            for name, mask in ((TOUCHABLE_VOXEL_BODY, touchable), (VOXEL_BODY, ~touchable))
+            if mask.any()
+        }
+        self._build(boxes)
+        self._num_voxels = len(voxels_W)
 
     def config_free(self, q: np.ndarray) -> bool:
         return bool(self._checker.CheckConfigCollisionFree(self.full_positions(q)))

@@ -121,3 +121,12 @@ def test_closed_fingers_are_not_a_self_collision():
     left = _body_point_W(closed, Q_REACH, "left_finger")
     right = _body_point_W(closed, Q_REACH, "right_finger")
     assert np.linalg.norm(left - right) < 0.01
+
+
+def test_fingers_touch_only_voxels_near_the_given_grasp_point(scene):
+    _, _, world = scene
+    pad_W = _body_point_W(world, Q_REACH, "left_finger", (0.0, 0.004, 0.0))
+    world.set_obstacle_voxels(pad_W[None], VOXEL, p_WGrasp=pad_W + [0.0, 0.0, 0.03])
+    assert world.config_free(Q_REACH)
+    world.set_obstacle_voxels(pad_W[None], VOXEL, p_WGrasp=pad_W + [0.0, 0.0, 0.2])
+    assert not world.config_free(Q_REACH)
