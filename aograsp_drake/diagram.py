@@ -120,6 +120,31 @@ def _AddPerception(builder: DiagramBuilder, scenario: Scenario, station, meshcat
     return proposer.GetOutputPort("grasp_proposals"), proposer.GetOutputPort("scores")
 
 
+def _AddObstacleVoxelizer(builder: DiagramBuilder, scenario: Scenario, station, planner) -> None:
+    """Depth image -> voxels of everything the camera sees but the robot -> the planner."""
+    from aograsp_drake.systems.obstacle_voxelizer import ObstacleVoxelizer
+
+    if not scenario.cameras:
+        raise ScenarioError("planner.cloud_obstacles: needs a camera")
+    plant = station.GetSubsystemByName("plant")
+    camera_name = next(iter(scenario.cameras))
+    voxelizer = builder.AddSystem(
+        ObstacleVoxelizer.FromRgbdSensor(
+            station.GetSubsystemByName(f"rgbd_sensor_{camera_name}"),
+            body_indices(plant, PANDA) + body_indices(plant, GRIPPER),
+            voxel_size=scenario.planner.voxel_size,
+            occupied_depth=scenario.planner.occupied_depth,
+        )
+    )
+    voxelizer.set_name("obstacle_voxelizer")
+    for port, name in (("depth_image", "depth_image"), ("label_image", "label_image")):
+        builder.Connect(station.GetOutputPort(f"{camera_name}.{name}"), voxelizer.GetInputPort(port))
+    builder.Connect(
+        station.GetOutputPort(f"{camera_name}.body_pose_in_world"), voxelizer.GetInputPort("camera_pose")
+    )
+    builder.Connect(voxelizer.GetOutputPort("voxels_W"), planner.GetInputPort("obstacle_voxels_W"))
+
+
 def _AddFixedProposals(builder: DiagramBuilder, proposals: list):
     source = builder.AddSystem(ConstantValueSource(AbstractValue.Make(list(proposals))))
     source.set_name("fixed_proposals")
@@ -160,12 +185,18 @@ def MakeEpisodeDiagram(
 
     controller_plant = MakeArmControllerPlant(scenario.robot.base_pose)
     home = np.asarray(scenario.robot.initial_positions, float)
+    planning_world = None
+    if scenario.planner.cloud_obstacles:
+        from aograsp_drake.planning_world import PlanningWorld
+
+        planning_world = PlanningWorld(scenario, object_files)
     planner = builder.AddSystem(
         GraspPlanner(
             controller_plant,
             home,
             scenario.planner,
             collision_checker=EnvironmentCollisionChecker(scenario, object_files),
+            planning_world=planning_world,
         )
     )
     planner.set_name("planner")
@@ -177,6 +208,8 @@ def MakeEpisodeDiagram(
         station.GetOutputPort(f"{PANDA}.external_torque"), planner.GetInputPort("panda.external_torque")
     )
     builder.Connect(planner.GetOutputPort("gripper_command"), station.GetInputPort(f"{GRIPPER}.command"))
+    if planning_world is not None:
+        _AddObstacleVoxelizer(builder, scenario, station, planner)
 
     osc = builder.AddSystem(OperationalSpaceController(controller_plant, home, params=scenario.controller))
     osc.set_name("osc")

@@ -101,6 +101,7 @@ def _score(diagram, context, scenario: Scenario) -> dict:
     fields = score_attempts(attempts, [*record.previous_attempts, record], joint_types, scenario.task)
     fields["proposals_skipped"] = len(plan.skipped)
     fields["guarded_stops"] = plan.guarded_stops
+    fields["planning_time_s"] = round(plan.planning_time_s, 3)
     fields["phase_reached"] = plan.phase.name.lower()
     return fields
 

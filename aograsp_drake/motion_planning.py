@@ -24,10 +24,11 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from aograsp_drake.planning_world import NUM_ARM_JOINTS, PlanningWorld
 from aograsp_drake.robot_models import PANDA_ACCELERATION_LIMITS, PANDA_VELOCITY_LIMITS
+from aograsp_drake.vocabulary import PathFailure
 
-START_IN_COLLISION = "start_in_collision"
-GOAL_IN_COLLISION = "goal_in_collision"
-PLANNING_TIMEOUT = "planning_timeout"
+START_IN_COLLISION = PathFailure.START_IN_COLLISION
+GOAL_IN_COLLISION = PathFailure.GOAL_IN_COLLISION
+PLANNING_TIMEOUT = PathFailure.PLANNING_TIMEOUT
 
 _ompl_seed: int | None = None
 

@@ -49,11 +49,24 @@ TRIAL_OUTCOMES = (
 )
 
 
+class PathFailure(enum.StrEnum):
+    """Why `motion_planning.plan_joint_path` found no path."""
+
+    START_IN_COLLISION = "start_in_collision"
+    GOAL_IN_COLLISION = "goal_in_collision"
+    PLANNING_TIMEOUT = "planning_timeout"
+
+
 class SkipReason(enum.StrEnum):
     """Why the planner passed over a grasp proposal (`PlanState.skipped`)."""
 
     UNREACHABLE = "unreachable"  # no IK solution for the pre-grasp or the grasp pose
     COLLISION = "collision"  # the arm or the open gripper meets the known scene
+    # With the perceived scene as obstacles (planner.cloud_obstacles):
+    GRASP_COLLISION = "grasp_collision"  # the pre-grasp or grasp posture meets the seen scene
+    APPROACH_COLLISION = "approach_collision"  # the straight approach does
+    NO_PATH = "no_path"  # no collision-free path to the pre-grasp (start or goal blocked)
+    PLANNING_TIMEOUT = PathFailure.PLANNING_TIMEOUT.value  # the path search ran out of time
 
 
 class Policy(enum.StrEnum):

@@ -3,7 +3,11 @@
 Phases (as in the paper's real-robot procedure):
     PERCEIVE  read the proposals once (this is when the camera renders and the scorer runs),
               take the first one whose pre-grasp and grasp poses both have an IK solution
-    PREGRASP  joint-space minimum-jerk move to the pre-grasp pose (standoff back along the approach)
+    PREGRASP  joint-space minimum-jerk move to the pre-grasp pose (standoff back along the approach);
+              with `cloud_obstacles`, the first proposal whose grasp and pre-grasp postures and
+              straight approach are clear of what the camera saw (voxels, `planning_world`) is
+              taken, and the move follows a collision-free path (RRT-Connect where the straight
+              line is blocked), timed within a fraction of the Panda's joint limits
     APPROACH  straight task-space line along the approach axis to the grasp pose; guarded (with
               `guard_force` > 0): the hand wrench that the arm's external joint torques imply
               (what a Franka's joint torque sensors give) stops the approach on first contact,
@@ -25,7 +29,8 @@ periodic unrestricted update; its outputs are pure functions of state, time and 
 
 Input ports: `grasp_proposals` (list[WorldGraspProposal]), `scores` (np.ndarray, to tell an
 empty cloud from an empty proposal list), `panda.state` (14), `gripper.state` (4),
-`panda.external_torque` (7, N m: read only by the guarded approach).
+`panda.external_torque` (7, N m: read only by the guarded approach), `obstacle_voxels_W` ((M, 3)
+voxel centres of the seen scene: read only with `cloud_obstacles`).
 Output ports: `command` (TaskSpaceCommand for the OSC), `gripper_command` (pad opening, m),
 `phase` (1), `attempt` (1: the attempt under way, from 1), `plan` (PlanState, for scoring and
 logs).
@@ -34,6 +39,7 @@ logs).
 import dataclasses as dc
 import enum
 import logging
+import time
 
 import numpy as np
 from pydrake.common.value import AbstractValue
@@ -43,12 +49,13 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.solvers import Solve
 from pydrake.systems.framework import BasicVector, EventStatus, LeafSystem
+from pydrake.trajectories import PiecewisePolynomial
 
 from aograsp_drake.gripper_geometry import MAX_OPENING
 from aograsp_drake.gripper_model import opening_from_travel
-from aograsp_drake.robot_models import PANDA_HOME_POSITIONS
+from aograsp_drake.robot_models import PANDA_ACCELERATION_LIMITS, PANDA_HOME_POSITIONS, PANDA_VELOCITY_LIMITS
 from aograsp_drake.systems.operational_space_controller import TaskSpaceCommand
-from aograsp_drake.vocabulary import Outcome, SkipReason
+from aograsp_drake.vocabulary import Outcome, PathFailure, SkipReason
 
 _logger = logging.getLogger(__name__)
 
@@ -95,6 +102,13 @@ class PlannerParams:
     min_pull_progress: float = 0.02
     # A new attempt's grasp point is at least this far (m) from the points already tried.
     retry_min_distance: float = 0.03
+    # Plan around the perceived scene (the depth image's voxels) instead of the floor and support
+    # alone; the path search's time limit (s) and speed (a fraction of the Panda's limits).
+    cloud_obstacles: bool = False
+    voxel_size: float = 0.015
+    occupied_depth: float = 0.05
+    planning_timeout: float = 1.0
+    path_speed_fraction: float = 0.3
     ik_position_tolerance: float = 0.001  # m per axis
     ik_orientation_tolerance_deg: float = 2.0
 
@@ -125,6 +139,8 @@ class PlanState:
     p_WG_actuation_start: np.ndarray | None = None
     X_WRetreatStart: RigidTransform | None = None
     q_return_start: np.ndarray | None = None
+    pregrasp_path: PiecewisePolynomial | None = None  # with cloud_obstacles: q(t) to the pre-grasp
+    planning_time_s: float = 0.0  # wall time in candidate checks and path search, all attempts
 
 
 def min_jerk(tau: float) -> tuple[float, float]:
@@ -141,12 +157,16 @@ class GraspPlanner(LeafSystem):
         params: PlannerParams = PlannerParams(),
         collision_checker=None,
         ik_nominal_posture: np.ndarray = np.asarray(PANDA_HOME_POSITIONS),
+        planning_world=None,
     ):
         """`home_posture` is held while perceiving; IK prefers solutions near `ik_nominal_posture`.
         `collision_checker`, if given, has `in_collision(q)` and `path_in_collision(q0, q1)`
         (e.g. aograsp_drake.collision_check.EnvironmentCollisionChecker)."""
         LeafSystem.__init__(self)
+        if params.cloud_obstacles and planning_world is None:
+            raise ValueError("cloud_obstacles needs a planning_world (aograsp_drake.planning_world)")
         self._collision_checker = collision_checker
+        self._planning_world = planning_world if params.cloud_obstacles else None
         self._plant = controller_plant
         self._context = controller_plant.CreateDefaultContext()
         self._tcp = controller_plant.GetFrameByName("tcp")
@@ -159,6 +179,9 @@ class GraspPlanner(LeafSystem):
         self._arm_state = self.DeclareVectorInputPort("panda.state", 14)
         self._gripper_state = self.DeclareVectorInputPort("gripper.state", 4)
         self._external_torque = self.DeclareVectorInputPort("panda.external_torque", 7)
+        self._voxels = self.DeclareAbstractInputPort(
+            "obstacle_voxels_W", AbstractValue.Make(np.zeros((0, 3)))
+        )
         self._state_index = self.DeclareAbstractState(AbstractValue.Make(PlanState()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(params.update_period, 0.0, self._update)
         self.DeclareAbstractOutputPort(
@@ -216,11 +239,11 @@ class GraspPlanner(LeafSystem):
         result = Solve(prog)
         return result.GetSolution(q) if result.is_success() else None
 
-    def plan_grasp(
-        self, proposal, q_now: np.ndarray
-    ) -> tuple[RigidTransform, np.ndarray, np.ndarray, np.ndarray] | str:
+    def plan_grasp(self, proposal, q_now: np.ndarray) -> tuple | str:
         """IK for the pre-grasp and grasp poses; the grasp flipped 180° about the approach
-        (the same parallel-jaw grasp) is tried too. Returns the plan or why it is infeasible."""
+        (the same parallel-jaw grasp) is tried too. Returns (X_WG, direction_G, q_pregrasp,
+        q_grasp, the path to the pre-grasp or None for the straight line) or why it is
+        infeasible (a SkipReason)."""
         standoff = RigidTransform([0.0, 0.0, -self._params.pregrasp_standoff])
         flip = RigidTransform(RotationMatrix.MakeZRotation(np.pi))
         reason = SkipReason.UNREACHABLE
@@ -234,13 +257,34 @@ class GraspPlanner(LeafSystem):
             q_grasp = self.solve_ik(X_WG, q_pregrasp)
             if q_grasp is None:
                 continue
+            world = self._planning_world
             checker = self._collision_checker
-            if checker is not None and (
+            path = None
+            if world is not None:
+                # Not at module level: motion_planning's world is built from the scenario schema,
+                # which nests this module's PlannerParams.
+                from aograsp_drake.motion_planning import plan_joint_path
+
+                if not (world.config_free(q_pregrasp) and world.config_free(q_grasp)):
+                    reason = SkipReason.GRASP_COLLISION
+                    continue
+                if not world.edge_free(q_pregrasp, q_grasp):
+                    reason = SkipReason.APPROACH_COLLISION
+                    continue
+                path = plan_joint_path(world, q_now, q_pregrasp, timeout_s=self._params.planning_timeout)
+                if isinstance(path, str):
+                    reason = (
+                        SkipReason.PLANNING_TIMEOUT
+                        if path == PathFailure.PLANNING_TIMEOUT
+                        else SkipReason.NO_PATH
+                    )
+                    continue
+            elif checker is not None and (
                 checker.in_collision(q_pregrasp) or checker.path_in_collision(q_pregrasp, q_grasp)
             ):
                 reason = SkipReason.COLLISION
                 continue
-            return X_WG, np.asarray(direction_G, float), q_pregrasp, q_grasp
+            return X_WG, np.asarray(direction_G, float), q_pregrasp, q_grasp, path
         return reason
 
     # ---- the state machine ---------------------------------------------------------------
@@ -362,6 +406,15 @@ class GraspPlanner(LeafSystem):
         if len(scores) == 0:
             plan.reason = Outcome.NO_POINTS
             return
+        start = time.perf_counter()
+        try:
+            if self._planning_world is not None:
+                self._planning_world.set_obstacle_voxels(self._voxels.Eval(context), self._params.voxel_size)
+            self._choose_proposal(plan, proposals, q)
+        finally:
+            plan.planning_time_s += time.perf_counter() - start
+
+    def _choose_proposal(self, plan: PlanState, proposals: list, q: np.ndarray) -> None:
         for index, proposal in enumerate(proposals):
             if self._already_tried(plan, proposal):
                 continue
@@ -369,7 +422,7 @@ class GraspPlanner(LeafSystem):
             if isinstance(result, str):
                 plan.skipped.append((index, result))
                 continue
-            plan.X_WG, plan.direction_G, plan.q_pregrasp, plan.q_grasp = result
+            plan.X_WG, plan.direction_G, plan.q_pregrasp, plan.q_grasp, path = result
             plan.X_WPregrasp = plan.X_WG @ RigidTransform([0.0, 0.0, -self._params.pregrasp_standoff])
             plan.proposal_index = index
             plan.tried_points_W.append(np.asarray(proposal.X_WG.translation()))
@@ -377,6 +430,17 @@ class GraspPlanner(LeafSystem):
             plan.move_time = max(
                 self._params.min_move_time, largest_joint_move / self._params.max_joint_speed
             )
+            plan.pregrasp_path = None
+            if path is not None and len(path.waypoints) > 2:  # around an obstacle
+                from aograsp_drake.motion_planning import time_parameterize
+
+                fraction = self._params.path_speed_fraction
+                plan.pregrasp_path = time_parameterize(
+                    path.waypoints,
+                    fraction * np.asarray(PANDA_VELOCITY_LIMITS),
+                    fraction * np.asarray(PANDA_ACCELERATION_LIMITS),
+                )
+                plan.move_time = plan.pregrasp_path.end_time()
             if plan.skipped:
                 _logger.info("planner: skipped %d proposals (%s)", len(plan.skipped), plan.skipped)
             return
@@ -405,7 +469,12 @@ class GraspPlanner(LeafSystem):
         p = self._params
         elapsed = context.get_time() - plan.phase_start
         q_now = self._arm_state.Eval(context)[:7]
-        if plan.phase == Phase.PREGRASP:
+        if plan.phase == Phase.PREGRASP and plan.pregrasp_path is not None:
+            t_path = min(elapsed, plan.move_time)
+            q = plan.pregrasp_path.value(t_path).ravel()
+            qdot = plan.pregrasp_path.EvalDerivative(t_path, 1).ravel()
+            command = TaskSpaceCommand(X_WD=self._fk(q), V_WD=self._tcp_velocity(q, qdot), posture=q)
+        elif plan.phase == Phase.PREGRASP:
             s, ds = min_jerk(elapsed / plan.move_time)
             q = plan.q_start + s * (plan.q_pregrasp - plan.q_start)
             qdot = ds / plan.move_time * (plan.q_pregrasp - plan.q_start)

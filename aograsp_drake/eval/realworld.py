@@ -164,6 +164,7 @@ def run_realworld_job(job: dict, meshcat=None) -> list[dict]:
         "attempt",
         "attempts",
         "guarded_stops",
+        "planning_time_s",
     )
     return [dict(record, **{k: summary[k] for k in keep if k in summary})]
 

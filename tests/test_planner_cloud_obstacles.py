@@ -1,0 +1,73 @@
+"""The planner with the perceived scene as obstacles (planner.cloud_obstacles): candidates whose
+postures meet the voxels are skipped, and the move to the pre-grasp goes around a block that
+the straight joint path crosses. The planner alone, its inputs fixed."""
+
+import dataclasses as dc
+
+import numpy as np
+import pytest
+from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform
+from pydrake.systems.analysis import Simulator
+from test_motion_planning import BLOCK, Q_GOAL, Q_START, VOXEL
+
+from aograsp_drake.planning_world import PlanningWorld
+from aograsp_drake.plant_assembly import MakeArmControllerPlant
+from aograsp_drake.scenario import Scenario
+from aograsp_drake.station import resolve_scenario_object
+from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase
+from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
+from aograsp_drake.vocabulary import SkipReason
+
+
+@pytest.fixture(scope="module")
+def planner_and_world():
+    scenario = Scenario()
+    params = dc.replace(scenario.planner, cloud_obstacles=True, voxel_size=VOXEL, planning_timeout=5.0)
+    world = PlanningWorld(scenario, resolve_scenario_object(scenario))
+    planner = GraspPlanner(
+        MakeArmControllerPlant(scenario.robot.base_pose), Q_START, params, planning_world=world
+    )
+    return planner, world
+
+
+def _proposal(X_WG: RigidTransform) -> WorldGraspProposal:
+    return WorldGraspProposal(X_WG, np.array([0.0, 0.0, -1.0]), 0.9, 1.0, 0, X_WG.translation())
+
+
+def _perceive(planner, proposals):
+    context = planner.CreateDefaultContext()
+    planner.GetInputPort("grasp_proposals").FixValue(context, AbstractValue.Make(proposals))
+    planner.GetInputPort("scores").FixValue(context, AbstractValue.Make(np.ones(100)))
+    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([Q_START, np.zeros(7)]))
+    planner.GetInputPort("gripper.state").FixValue(context, np.zeros(4))
+    planner.GetInputPort("obstacle_voxels_W").FixValue(context, AbstractValue.Make(BLOCK))
+    Simulator(planner, context).AdvanceTo(0.1)
+    return planner.GetOutputPort("plan").Eval(context)
+
+
+def test_the_move_to_the_pre_grasp_goes_around_the_block(planner_and_world):
+    planner, world = planner_and_world
+    standoff = planner.params().pregrasp_standoff
+    # A grasp whose pre-grasp pose is the hand at Q_GOAL, across the block from Q_START.
+    X_WG = planner._fk(Q_GOAL) @ RigidTransform([0.0, 0.0, standoff])
+    plan = _perceive(planner, [_proposal(X_WG)])
+    assert plan.phase == Phase.PREGRASP and plan.skipped == [], plan.skipped
+    assert not world.edge_free(Q_START, plan.q_pregrasp), "the straight line must cross the block"
+    path = plan.pregrasp_path
+    assert path is not None and plan.move_time == path.end_time()
+    # The executed trajectory stays clear of the block (sampled densely) and ends at the pre-grasp.
+    samples = [path.value(t).ravel() for t in np.linspace(0.0, path.end_time(), 200)]
+    assert all(world.configs_free(samples))
+    np.testing.assert_allclose(samples[-1], plan.q_pregrasp, atol=1e-9)
+    assert plan.planning_time_s > 0.0
+
+
+def test_a_grasp_inside_the_seen_scene_is_skipped(planner_and_world):
+    planner, _ = planner_and_world
+    inside = RigidTransform(planner._fk(Q_START).rotation(), BLOCK.mean(axis=0))
+    reachable = planner._fk(Q_START) @ RigidTransform([0.0, 0.0, 0.05])
+    plan = _perceive(planner, [_proposal(inside), _proposal(reachable)])
+    assert plan.skipped[0][0] == 0
+    assert plan.skipped[0][1] in (SkipReason.GRASP_COLLISION, SkipReason.UNREACHABLE)
+    assert plan.proposal_index == 1 and plan.pregrasp_path is None  # the straight line was free
