@@ -11,6 +11,7 @@ import torch
 from aograsp_drake.learning.checkpoint import CheckpointError, load_pointscore_checkpoint
 from aograsp_drake.learning.preprocess import score_cloud
 from aograsp_drake.paths import MODELS_DIR
+from aograsp_drake.vocabulary import Policy
 
 SHIPPED_CHECKPOINT = MODELS_DIR / "aograsp" / "pointscore.pt"
 
@@ -32,7 +33,7 @@ class AOGraspNetworkScorer:
     """Scores with the network; the cloud is used in its own order (no shuffle), so the same
     cloud gives the same scores."""
 
-    name = "aograsp"
+    name = Policy.AOGRASP.value
 
     def __init__(self, model, metadata: dict | None = None, shuffle_like_reference: bool = False):
         self.model = model.eval()
