@@ -15,6 +15,8 @@ open, the posture the arm moves and approaches in).
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 from pydrake.geometry import Box, ProximityProperties
 from pydrake.math import RigidTransform
@@ -88,13 +90,20 @@ class PlanningWorld:
         self._diagram = builder.Build()
         self._plant = plant
         panda, gripper = instances[PANDA], instances[GRIPPER]
-        self._checker = SceneGraphCollisionChecker(
-            model=self._diagram,
-            robot_model_instances=[panda, gripper],
-            edge_step_size=self._edge_step_size,
-            env_collision_padding=self._env_padding,
-            self_collision_padding=0.0,
-        )
+        # Drake logs its context allocation at INFO on every build: once per view here.
+        drake_logger = logging.getLogger("drake")
+        level = drake_logger.level
+        drake_logger.setLevel(max(level, logging.WARNING))
+        try:
+            self._checker = SceneGraphCollisionChecker(
+                model=self._diagram,
+                robot_model_instances=[panda, gripper],
+                edge_step_size=self._edge_step_size,
+                env_collision_padding=self._env_padding,
+                self_collision_padding=0.0,
+            )
+        finally:
+            drake_logger.setLevel(level)
         for name in FINGER_BODIES:
             self._checker.SetCollisionFilteredBetween(
                 plant.GetBodyByName(name, gripper), voxel_bodies[TOUCHABLE_VOXEL_BODY], True
