@@ -216,6 +216,28 @@ def episode_rows(r):
     ]
 
 
+def planning_rows(r):
+    plain, cloud = r["floor_and_support"], r["cloud_obstacles"]
+    return [
+        Row(
+            "planning per attempt, perceived scene as obstacles",
+            cloud["planning_time_per_attempt_s"],
+            "s",
+            "floor and support only",
+            plain["planning_time_per_attempt_s"],
+            True,
+        ),
+        Row(
+            "episode real-time factor, perceived scene as obstacles",
+            cloud["realtime_factor"],
+            "x real time",
+            "floor and support only",
+            plain["realtime_factor"],
+            False,
+        ),
+    ]
+
+
 def episode_note(r):
     return f"{r['outcome']}, {r['sim_time']:.2f} s simulated, build {r['build_time']:.2f} s"
 
@@ -297,6 +319,9 @@ BENCHMARKS = {
         script("datagen_speed.py", ["--trials", "200"], ["--trials", "40"]),
         datagen_rows,
         env={"DATAGEN_SPEED_UNITS": "0"},
+    ),
+    "planning": Benchmark(
+        "collision-aware planning (planning_speed.py)", script("planning_speed.py", [], []), planning_rows
     ),
     "episode": Benchmark(
         "full episode (episode_speed.py)", script("episode_speed.py", [], []), episode_rows, note=episode_note
