@@ -137,8 +137,8 @@ def _AddObstacleVoxelizer(builder: DiagramBuilder, scenario: Scenario, station, 
         )
     )
     voxelizer.set_name("obstacle_voxelizer")
-    for port, name in (("depth_image", "depth_image"), ("label_image", "label_image")):
-        builder.Connect(station.GetOutputPort(f"{camera_name}.{name}"), voxelizer.GetInputPort(port))
+    for name in ("depth_image", "label_image"):
+        builder.Connect(station.GetOutputPort(f"{camera_name}.{name}"), voxelizer.GetInputPort(name))
     builder.Connect(
         station.GetOutputPort(f"{camera_name}.body_pose_in_world"), voxelizer.GetInputPort("camera_pose")
     )
