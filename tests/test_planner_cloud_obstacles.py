@@ -17,7 +17,7 @@ from aograsp_drake.scenario import Scenario
 from aograsp_drake.station import resolve_scenario_object
 from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
-from aograsp_drake.vocabulary import SkipReason
+from aograsp_drake.vocabulary import Outcome, SkipReason
 
 
 @pytest.fixture(scope="module")
@@ -71,3 +71,18 @@ def test_a_grasp_inside_the_seen_scene_is_skipped(planner_and_world):
     assert plan.skipped[0][0] == 0
     assert plan.skipped[0][1] in (SkipReason.GRASP_COLLISION, SkipReason.UNREACHABLE)
     assert plan.proposal_index == 1 and plan.pregrasp_path is None  # the straight line was free
+
+
+def test_a_planning_timeout_is_its_own_skip_reason():
+    """The same blocked move with no time to search: the candidate is skipped as
+    `planning_timeout` and, with no other, the episode is `no_feasible_grasp` (no traceback)."""
+    scenario = Scenario()
+    params = dc.replace(scenario.planner, cloud_obstacles=True, voxel_size=VOXEL, planning_timeout=1e-4)
+    world = PlanningWorld(scenario, resolve_scenario_object(scenario))
+    planner = GraspPlanner(
+        MakeArmControllerPlant(scenario.robot.base_pose), Q_START, params, planning_world=world
+    )
+    X_WG = planner._fk(Q_GOAL) @ RigidTransform([0.0, 0.0, params.pregrasp_standoff])
+    plan = _perceive(planner, [_proposal(X_WG)])
+    assert plan.skipped == [(0, SkipReason.PLANNING_TIMEOUT)]
+    assert plan.phase == Phase.DONE and plan.reason == Outcome.NO_FEASIBLE_GRASP
