@@ -271,7 +271,9 @@ class GraspPlanner(LeafSystem):
                 if not world.edge_free(q_pregrasp, q_grasp):
                     reason = SkipReason.APPROACH_COLLISION
                     continue
-                path = plan_joint_path(world, q_now, q_pregrasp, timeout_s=self._params.planning_timeout)
+                # The measured posture can sit a hair outside a joint limit (a limit pressed, a push).
+                q_from = np.clip(q_now, world.q_lower, world.q_upper)
+                path = plan_joint_path(world, q_from, q_pregrasp, timeout_s=self._params.planning_timeout)
                 if isinstance(path, str):
                     reason = (
                         SkipReason.PLANNING_TIMEOUT

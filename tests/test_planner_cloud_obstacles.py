@@ -86,3 +86,21 @@ def test_a_planning_timeout_is_its_own_skip_reason():
     plan = _perceive(planner, [_proposal(X_WG)])
     assert plan.skipped == [(0, SkipReason.PLANNING_TIMEOUT)]
     assert plan.phase == Phase.DONE and plan.reason == Outcome.NO_FEASIBLE_GRASP
+
+
+def test_a_measured_posture_a_hair_past_a_joint_limit_still_plans(planner_and_world):
+    """After a retry the arm can rest pressed on a limit, its measured angle 1e-9 rad beyond it
+    (seen on the development suite: an eval run ended on the path search's ValueError)."""
+    planner, world = planner_and_world
+    q_now = Q_START.copy()
+    q_now[3] = world.q_upper[3] + 1e-9
+    context = planner.CreateDefaultContext()
+    X_WG = planner._fk(Q_START) @ RigidTransform([0.0, 0.0, 0.05])
+    planner.GetInputPort("grasp_proposals").FixValue(context, AbstractValue.Make([_proposal(X_WG)]))
+    planner.GetInputPort("scores").FixValue(context, AbstractValue.Make(np.ones(100)))
+    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([q_now, np.zeros(7)]))
+    planner.GetInputPort("gripper.state").FixValue(context, np.zeros(4))
+    planner.GetInputPort("obstacle_voxels_W").FixValue(context, AbstractValue.Make(BLOCK))
+    Simulator(planner, context).AdvanceTo(0.1)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    assert plan.phase == Phase.PREGRASP, plan.skipped

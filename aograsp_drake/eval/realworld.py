@@ -141,7 +141,7 @@ def run_realworld_job(job: dict, meshcat=None) -> list[dict]:
         summary = run_episode(episode_scenario(job), meshcat=meshcat, record=meshcat is not None)
     except ScenarioError as e:  # the scene, not the policy: no record, so never counted or cached
         raise JobSetupError(str(e)) from None
-    except RuntimeError as e:  # a Drake failure inside one episode is that episode's outcome
+    except (RuntimeError, ValueError) as e:  # a failure inside one episode is that episode's outcome
         return [
             dict(
                 record,
