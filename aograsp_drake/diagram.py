@@ -185,17 +185,20 @@ def MakeEpisodeDiagram(
 
     controller_plant = MakeArmControllerPlant(scenario.robot.base_pose)
     home = np.asarray(scenario.robot.initial_positions, float)
-    planning_world = None
+    # One collision world: the seen scene's (which holds the floor and support too), or theirs.
+    planning_world = collision_checker = None
     if scenario.planner.cloud_obstacles:
         from aograsp_drake.planning_world import PlanningWorld
 
         planning_world = PlanningWorld(scenario, object_files)
+    else:
+        collision_checker = EnvironmentCollisionChecker(scenario, object_files)
     planner = builder.AddSystem(
         GraspPlanner(
             controller_plant,
             home,
             scenario.planner,
-            collision_checker=EnvironmentCollisionChecker(scenario, object_files),
+            collision_checker=collision_checker,
             planning_world=planning_world,
         )
     )

@@ -35,11 +35,11 @@ def _proposal(X_WG: RigidTransform) -> WorldGraspProposal:
     return WorldGraspProposal(X_WG, np.array([0.0, 0.0, -1.0]), 0.9, 1.0, 0, X_WG.translation())
 
 
-def _perceive(planner, proposals):
+def _perceive(planner, proposals, q_now=Q_START):
     context = planner.CreateDefaultContext()
     planner.GetInputPort("grasp_proposals").FixValue(context, AbstractValue.Make(proposals))
     planner.GetInputPort("scores").FixValue(context, AbstractValue.Make(np.ones(100)))
-    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([Q_START, np.zeros(7)]))
+    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([q_now, np.zeros(7)]))
     planner.GetInputPort("gripper.state").FixValue(context, np.zeros(4))
     planner.GetInputPort("obstacle_voxels_W").FixValue(context, AbstractValue.Make(BLOCK))
     Simulator(planner, context).AdvanceTo(0.1)
@@ -94,13 +94,6 @@ def test_a_measured_posture_a_hair_past_a_joint_limit_still_plans(planner_and_wo
     planner, world = planner_and_world
     q_now = Q_START.copy()
     q_now[3] = world.q_upper[3] + 1e-9
-    context = planner.CreateDefaultContext()
     X_WG = planner._fk(Q_START) @ RigidTransform([0.0, 0.0, 0.05])
-    planner.GetInputPort("grasp_proposals").FixValue(context, AbstractValue.Make([_proposal(X_WG)]))
-    planner.GetInputPort("scores").FixValue(context, AbstractValue.Make(np.ones(100)))
-    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([q_now, np.zeros(7)]))
-    planner.GetInputPort("gripper.state").FixValue(context, np.zeros(4))
-    planner.GetInputPort("obstacle_voxels_W").FixValue(context, AbstractValue.Make(BLOCK))
-    Simulator(planner, context).AdvanceTo(0.1)
-    plan = planner.GetOutputPort("plan").Eval(context)
+    plan = _perceive(planner, [_proposal(X_WG)], q_now)
     assert plan.phase == Phase.PREGRASP, plan.skipped
