@@ -16,7 +16,13 @@ def make_parser() -> argparse.ArgumentParser:
         help="comma-separated; default: all of the split's (train/val: Box,Dishwasher,Microwave,"
         "Safe,TrashCan; test: Oven,StorageFurniture)",
     )
-    parser.add_argument("--instances-per-category", type=int, required=True)
+    parser.add_argument(
+        "--objects",
+        default=None,
+        help="comma-separated bring-your-own objects instead of procedural categories: URDF/SDF files "
+        "(metadata JSON beside them) or PartNet-Mobility-style folders; each is an instance of --split",
+    )
+    parser.add_argument("--instances-per-category", type=int, help="procedural instances per category")
     parser.add_argument(
         "--first-instance", type=int, default=0, help="index of the first instance in the split's seed range"
     )
@@ -41,8 +47,10 @@ def _check_arguments(args) -> None:
     """Everything that can be refused before any work, as one-line ValueErrors."""
     from aograsp_drake.atomic_io import check_writable_dir
 
+    if (args.objects is None) == (args.instances_per_category is None):
+        raise ValueError("give either --instances-per-category (procedural objects) or --objects (your own)")
     for flag, value, least in (
-        ("--instances-per-category", args.instances_per_category, 1),
+        ("--instances-per-category", args.instances_per_category or 1, 1),
         ("--states", args.states, 1),
         ("--views", args.views, 1),
         ("--trials-per-state", args.trials_per_state, 1),
@@ -57,7 +65,7 @@ def _check_arguments(args) -> None:
 
 
 def main(argv=None) -> int:
-    from aograsp_drake.datagen.run import generate, plan_units
+    from aograsp_drake.datagen.run import generate, plan_object_units, plan_units
     from aograsp_drake.datagen.work import ViewConfig
 
     args = make_parser().parse_args(argv)
@@ -65,18 +73,33 @@ def main(argv=None) -> int:
     views = ViewConfig(num_views=args.views, width=args.width, height=args.height, noise=args.noise)
     try:
         _check_arguments(args)
-        units = plan_units(
-            args.out,
-            args.split,
-            categories,
-            args.instances_per_category,
-            args.states,
-            args.views,
-            args.trials_per_state,
-            args.seed,
-            args.first_instance,
-            views=views,
-        )
+        if args.objects is not None:
+            object_paths = [path for path in args.objects.split(",") if path]
+            units = plan_object_units(
+                args.out,
+                args.split,
+                object_paths,
+                args.states,
+                args.views,
+                args.trials_per_state,
+                args.seed,
+                views,
+            )
+            categories = sorted({unit.category for unit in units})
+        else:
+            object_paths = None
+            units = plan_units(
+                args.out,
+                args.split,
+                categories,
+                args.instances_per_category,
+                args.states,
+                args.views,
+                args.trials_per_state,
+                args.seed,
+                args.first_instance,
+                views=views,
+            )
     except ValueError as e:  # OutputPathError, unknown categories, seed ranges
         print(f"error: {' '.join(str(e).split())}", file=sys.stderr)
         return 2
@@ -91,6 +114,8 @@ def main(argv=None) -> int:
         views=dc.asdict(views),
         sampling=dc.asdict(units[0].sampling),
     )
+    if object_paths is not None:  # only then: a procedural run's manifest keeps its bytes
+        run_config["objects"] = [unit.object_path for unit in units if unit.state_index == 0]
     try:
         generate(
             units,

@@ -35,6 +35,28 @@ from aograsp_drake.datagen.work import ViewConfig, WorkUnit, run_work_unit
 from aograsp_drake.parallel import map_unordered, single_threaded_numerics
 
 
+def _state_units(out_dir, split, instances, num_states, num_views, num_trials, seed, views, sampling):
+    """The units of every state of `instances`, (category, instance_seed, object_path) each."""
+    views = dc.replace(views or ViewConfig(), num_views=num_views)
+    sampling = sampling or SamplingConfig()
+    return [
+        WorkUnit(
+            str(out_dir),
+            split,
+            category,
+            instance_seed,
+            state_index,
+            seed,
+            num_trials=num_trials,
+            views=views,
+            sampling=sampling,
+            object_path=object_path,
+        )
+        for category, instance_seed, object_path in instances
+        for state_index in range(num_states)
+    ]
+
+
 def plan_units(
     out_dir,
     split: str,
@@ -50,24 +72,38 @@ def plan_units(
 ) -> list[WorkUnit]:
     """Every (instance, state) of the split: `num_states` = 1 closed + (num_states - 1) open."""
     check_categories(split, categories)
-    views = dc.replace(views or ViewConfig(), num_views=num_views)
-    sampling = sampling or SamplingConfig()
-    return [
-        WorkUnit(
-            str(out_dir),
-            split,
-            category,
-            instance_seed,
-            state_index,
-            seed,
-            num_trials=num_trials,
-            views=views,
-            sampling=sampling,
-        )
+    instances = [
+        (category, instance_seed, None)
         for category in categories
         for instance_seed in instance_seeds(split, instances_per_category, first_instance)
-        for state_index in range(num_states)
     ]
+    return _state_units(out_dir, split, instances, num_states, num_views, num_trials, seed, views, sampling)
+
+
+def plan_object_units(
+    out_dir,
+    split: str,
+    object_paths,
+    num_states: int = 10,
+    num_views: int = 20,
+    num_trials: int = 300,
+    seed: int = 0,
+    views: ViewConfig | None = None,
+    sampling: SamplingConfig | None = None,
+) -> list[WorkUnit]:
+    """Every state of each bring-your-own object (paths as `objects.resolve_object` takes them),
+    in `split`: its category from the object's metadata, its seed the split's next free one."""
+    from aograsp_drake.objects import resolve_object
+
+    paths = [os.path.abspath(path) for path in object_paths]
+    missing = [path for path in paths if not os.path.exists(path)]
+    if missing:
+        raise ValueError(f"--objects: no such file or folder: {', '.join(missing)}")
+    instances = [
+        (str(resolve_object(path).metadata.get("category") or "External"), instance_seed, path)
+        for path, instance_seed in zip(paths, instance_seeds(split, len(paths)))
+    ]
+    return _state_units(out_dir, split, instances, num_states, num_views, num_trials, seed, views, sampling)
 
 
 def _shard_done(unit: WorkUnit) -> bool:

@@ -11,6 +11,7 @@ import dataclasses as dc
 import functools
 import hashlib
 import json
+import re
 import time
 from pathlib import Path
 
@@ -61,13 +62,22 @@ class WorkUnit:
     max_open_fraction: float = 0.8
     views: ViewConfig = dc.field(default_factory=ViewConfig)
     sampling: SamplingConfig = dc.field(default_factory=SamplingConfig)
+    # A bring-your-own object (a URDF/SDF with its metadata JSON, or a PartNet-Mobility-style
+    # folder: `objects.resolve_object`) in place of the procedural instance category:seed.
+    object_path: str | None = None
 
     @property
     def object_name(self) -> str:
-        return f"{self.category}:{self.instance_seed}"
+        return self.object_path or f"{self.category}:{self.instance_seed}"
 
     @property
     def shard_name(self) -> str:
+        if self.object_path:
+            path = Path(self.object_path)
+            # A folder's name, or a file's with its folder's (".../my_safe/model.sdf": my_safe-model).
+            label = path.name if path.is_dir() or not path.suffix else f"{path.parent.name}-{path.stem}"
+            stem = re.sub(r"[^A-Za-z0-9-]+", "-", label).strip("-") or "object"
+            return f"{self.category}_{stem}_{self.instance_seed}_s{self.state_index:02d}"
         return f"{self.category}_{self.instance_seed}_s{self.state_index:02d}"
 
     @property
@@ -78,6 +88,8 @@ class WorkUnit:
         """A hash of everything that decides the shard's contents (not where it goes)."""
         fields = dc.asdict(self)
         fields.pop("out_dir")
+        if fields["object_path"] is None:  # keeps the keys of the shards made before it existed
+            fields.pop("object_path")
         return hashlib.sha256(json.dumps(fields, sort_keys=True).encode()).hexdigest()[:16]
 
     def rng(self, stream: str) -> np.random.Generator:

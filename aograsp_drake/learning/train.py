@@ -65,6 +65,7 @@ from aograsp_drake.learning.pointscore_net import PointScoreNet
 
 MODES = ("pretrain", "finetune")
 EVAL_SPLITS = ("val", "test")
+LR_SCHEDULES = ("constant", "cosine")
 STATE_NAME = "train_state.pt"
 LAST_NAME = "last.pt"
 BEST_NAME = "best.pt"
@@ -93,11 +94,21 @@ class TrainConfig:
     lr: float = 1e-4
     weight_decay: float = 1e-5
     warmup_steps: int = 0
+    # "constant" (after the warm-up) or "cosine": from lr down to lr_final_fraction·lr at
+    # max_steps, so that a fixed step budget ends on small updates rather than mid-swing.
+    lr_schedule: str = "constant"
+    lr_final_fraction: float = 0.05
     max_minutes: float | None = None
     max_steps: int | None = None
     checkpoint_minutes: float = 5.0
     val_minutes: float = 30.0
+    # Validate every this many steps instead of every val_minutes: the steps validated, and so
+    # the checkpoint that best.pt keeps, then do not depend on the machine's speed.
+    val_every_steps: int | None = None
     val_max_clouds: int = 256
+    # The held-out splits validated (and so seen) during training; best.pt is chosen on "val".
+    # ("val",) keeps the test categories out of every training-time decision.
+    eval_splits: tuple[str, ...] = EVAL_SPLITS
     log_every: int = 10
     labels: str = "dense"
     contrastive: bool = True
@@ -134,6 +145,7 @@ class TrainConfig:
         "max_steps",
         "checkpoint_minutes",
         "val_minutes",
+        "val_every_steps",
         "val_max_clouds",
         "log_every",
         "device",
@@ -652,8 +664,20 @@ def _restore_rng_state(state: dict, device: torch.device) -> None:
         torch.cuda.set_rng_state_all(state["cuda"])
 
 
-def _warmup_lambda(warmup_steps: int) -> Callable[[int], float]:
-    return lambda step: min(1.0, (step + 1) / warmup_steps) if warmup_steps > 0 else 1.0
+def _lr_factor(config: TrainConfig) -> Callable[[int], float]:
+    """The learning-rate multiplier of each step: a linear warm-up, then constant or cosine."""
+    warmup, schedule = config.warmup_steps, config.lr_schedule
+    final, total = config.lr_final_fraction, config.max_steps
+
+    def factor(step: int) -> float:
+        if warmup > 0 and step < warmup:
+            return (step + 1) / warmup
+        if schedule != "cosine":
+            return 1.0
+        progress = min(1.0, (step - warmup) / max(1, total - warmup))
+        return final + (1.0 - final) * 0.5 * (1.0 + math.cos(math.pi * progress))
+
+    return factor
 
 
 def _resolve_init(path: str) -> Path:
@@ -726,6 +750,15 @@ def _config_for_run(config: TrainConfig, log: Callable[[str], None]) -> tuple[Tr
         raise TrainingError(f"mode must be one of {MODES}, got {config.mode!r}")
     if config.labels not in ("dense", "binary"):
         raise TrainingError(f"labels must be 'dense' or 'binary', got {config.labels!r}")
+    if config.lr_schedule not in LR_SCHEDULES:
+        raise TrainingError(f"lr_schedule must be one of {LR_SCHEDULES}, got {config.lr_schedule!r}")
+    if config.lr_schedule == "cosine" and not config.max_steps:
+        raise TrainingError("lr_schedule 'cosine' decays over max_steps: set max_steps")
+    unknown = [split for split in config.eval_splits if split not in EVAL_SPLITS]
+    if unknown:
+        raise TrainingError(f"eval_splits must be among {EVAL_SPLITS}, got {', '.join(map(str, unknown))}")
+    if config.val_every_steps is not None and config.val_every_steps < 1:
+        raise TrainingError(f"val_every_steps must be at least 1, got {config.val_every_steps}")
     if not config.resume:
         return config, None
     saved_state = _load_train_state(Path(config.out))
@@ -744,7 +777,7 @@ def _open_datasets(
             raise TrainingError(f"--data {config.data}: not a directory")
         train_items = open_generated_dataset(config.data, "train", config.mode)
         eval_items = {}
-        for split in EVAL_SPLITS:
+        for split in config.eval_splits:
             try:
                 eval_items[split] = open_generated_dataset(config.data, split, config.mode)
             except (FileNotFoundError, KeyError, ValueError) as error:
@@ -831,9 +864,7 @@ class _TrainingRun:
         self.optimizer = torch.optim.Adam(
             self.model.parameters(), lr=config.lr, weight_decay=config.weight_decay
         )
-        self.scheduler = torch.optim.lr_scheduler.LambdaLR(
-            self.optimizer, _warmup_lambda(config.warmup_steps)
-        )
+        self.scheduler = torch.optim.lr_scheduler.LambdaLR(self.optimizer, _lr_factor(config))
         if saved_state is not None:
             self._resume_from(saved_state)
         elif config.init:
@@ -1030,7 +1061,10 @@ class _TrainingRun:
 
     def validate_and_checkpoint_when_due(self, epoch_done: bool) -> None:
         config = self.config
-        due_validation = epoch_done or time.monotonic() - self.last_validation >= 60 * config.val_minutes
+        if config.val_every_steps is not None:
+            due_validation = epoch_done or self.step % config.val_every_steps == 0
+        else:
+            due_validation = epoch_done or time.monotonic() - self.last_validation >= 60 * config.val_minutes
         if due_validation and self.eval_samples:
             self.validate()
             self.last_validation = time.monotonic()
@@ -1137,12 +1171,16 @@ class _TrainingRun:
         if not self.eval_samples and self.best["value"] is None and self.loss_ema is not None:
             self.consider_best_training_loss()
         # A run that ends by its limits validates its final weights, so best.pt can be them; one
-        # stopped by a signal saves and exits at once (the resumed run validates later).
+        # stopped by a signal saves and exits at once (the resumed run validates later), and so
+        # does one with step-scheduled validation cut by max_minutes (an extra validation at a
+        # machine-dependent step could change best.pt).
+        cut_off_schedule = self.config.val_every_steps is not None and stop_reason.startswith("max_minutes")
         if (
             self.eval_samples
             and self.validated_at != self.step
             and self.steps_this_run
             and not stop_reason.startswith("stopped by")
+            and not cut_off_schedule
         ):
             self.validate()
         self.save_state(stop_reason)
@@ -1208,7 +1246,9 @@ def build_arg_parser():
         description="Train the AO-Grasp point predictor: Siamese pre-training (pretrain) or heatmap fine-tuning "
         "(finetune). Interruptible: checkpoints atomically; --resume continues exactly.",
     )
-    parser.add_argument("mode", choices=MODES)
+    parser.add_argument(
+        "mode", choices=MODES, help="(or `recipe`: the shipped model's whole training, see --help there)"
+    )
     parser.add_argument("--data", required=True, help="a generated AO-Grasp dataset directory")
     parser.add_argument("--out", required=True, help="run directory (checkpoints, metrics.csv, curves.png)")
     parser.add_argument(
@@ -1223,6 +1263,13 @@ def build_arg_parser():
     parser.add_argument("--weight-decay", type=float, default=defaults.weight_decay)
     parser.add_argument("--warmup-steps", type=int, default=defaults.warmup_steps, help="linear LR warm-up")
     parser.add_argument(
+        "--lr-schedule",
+        choices=LR_SCHEDULES,
+        default=defaults.lr_schedule,
+        help="after the warm-up: constant, or cosine down to --lr-final-fraction at --max-steps",
+    )
+    parser.add_argument("--lr-final-fraction", type=float, default=defaults.lr_final_fraction)
+    parser.add_argument(
         "--max-minutes",
         type=float,
         help="stop (with a checkpoint) after this many minutes of this invocation",
@@ -1235,7 +1282,19 @@ def build_arg_parser():
         default=defaults.val_minutes,
         help="validate at least this often (and at every epoch end)",
     )
+    parser.add_argument(
+        "--val-every-steps",
+        type=int,
+        help="validate every this many steps (and at every epoch end) instead of by --val-minutes",
+    )
     parser.add_argument("--val-max-clouds", type=int, default=defaults.val_max_clouds)
+    parser.add_argument(
+        "--eval-splits",
+        type=lambda text: tuple(part for part in text.split(",") if part),
+        default=defaults.eval_splits,
+        help="held-out splits validated during training, comma-separated (default val,test; "
+        "best.pt is chosen on val)",
+    )
     parser.add_argument("--log-every", type=int, default=defaults.log_every, help="steps per metrics.csv row")
     parser.add_argument("--labels", choices=("dense", "binary"), default=defaults.labels)
     parser.add_argument(
@@ -1285,6 +1344,11 @@ def build_arg_parser():
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["recipe"]:
+        from aograsp_drake.learning.recipe import main as recipe_main
+
+        return recipe_main(argv[1:])
     args = build_arg_parser().parse_args(argv)
     config = TrainConfig(
         **{
