@@ -73,12 +73,21 @@ class Recipe:
     seed: int = 0
 
     def scaled(self, scale: float) -> Recipe:
-        """The same recipe with every phase's step budget times `scale` (at least 1 step)."""
+        """The same recipe with every phase's step budget, and its validation interval, times
+        `scale` (at least 1 step): a scaled run validates as often relative to its length."""
         if not scale > 0:
             raise TrainingError(f"--scale must be positive, got {scale}")
-        phases = tuple(
-            dataclasses.replace(phase, steps=max(1, round(phase.steps * scale))) for phase in self.phases
-        )
+
+        def scaled_steps(steps):
+            return max(1, round(steps * scale))
+
+        phases = []
+        for phase in self.phases:
+            settings = dict(phase.settings)
+            if settings.get("val_every_steps") is not None:
+                settings["val_every_steps"] = scaled_steps(settings["val_every_steps"])
+            phases.append(dataclasses.replace(phase, steps=scaled_steps(phase.steps), settings=settings))
+        phases = tuple(phases)
         return dataclasses.replace(self, phases=phases)
 
     def to_dict(self) -> dict:
