@@ -14,7 +14,9 @@ Phases (as in the paper's real-robot procedure):
               and the gripper closes where it stopped instead of pushing the part away
     CLOSE     close the gripper until the fingers stall (or a timeout)
     ACTUATE   for `actuation_duration` s, drive the TCP along the proposal's direction of motion,
-              fixed in the gripper frame, compliant in every other direction
+              fixed in the gripper frame, compliant in every other direction; with
+              `follow_time_constant` > 0 the direction turns toward the hand's measured velocity,
+              i.e. where the grasped part gives way (a door's arc, a drawer's rail)
     RELEASE   open the gripper
     RETREAT   (a failed attempt with attempts left) back out along the approach, gripper open
     RETURN    joint-space minimum-jerk move home, out of the camera's view, then PERCEIVE again
@@ -93,6 +95,11 @@ class PlannerParams:
     pull_damping: float = 400.0  # N s/m along it: the pull force is this times the speed deficit.
     compliant_damping: float = 10.0  # N s/m on the other translational axes.
     rotational_damping: float = 0.5  # N m s/rad: the gripper turns with the part.
+    # Steer the pull toward where the grasped part gives way: the measured hand velocity (from
+    # the arm's joint velocities, no object state), low-passed with this time constant (s), once
+    # the hand moves faster than follow_min_speed (m/s). 0: the proposal's direction throughout.
+    follow_time_constant: float = 0.0
+    follow_min_speed: float = 0.02
     release_time: float = 0.5
     # Attempts per episode; after a failed one the arm backs out, goes home and perceives again.
     max_attempts: int = 1
@@ -137,6 +144,9 @@ class PlanState:
     X_WGuardedStop: RigidTransform | None = None  # where a guarded approach stopped
     guarded_stops: int = 0
     p_WG_actuation_start: np.ndarray | None = None
+    # The pull's direction in G: the proposal's at the start, then (follow_time_constant > 0)
+    # where the hand actually moves.
+    pull_direction_G: np.ndarray | None = None
     X_WRetreatStart: RigidTransform | None = None
     q_return_start: np.ndarray | None = None
     pregrasp_path: PiecewisePolynomial | None = None  # with cloud_obstacles: q(t) to the pre-grasp
@@ -311,6 +321,8 @@ class GraspPlanner(LeafSystem):
             plan.retrying = plan.attempt < p.max_attempts
             go(next_phase if plan.retrying else Phase.DONE)
 
+        if plan.phase == Phase.ACTUATE and p.follow_time_constant > 0:
+            plan.pull_direction_G = self._followed_direction_G(context, plan.pull_direction_G)
         if plan.phase == Phase.PERCEIVE and elapsed >= p.perceive_time:
             self._perceive(context, plan, q)
             if plan.X_WG is None:
@@ -338,6 +350,7 @@ class GraspPlanner(LeafSystem):
                 else:
                     plan.actuation_start = t
                     plan.p_WG_actuation_start = self._fk(q).translation()
+                    plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
                     go(Phase.ACTUATE)
         elif (
             plan.phase == Phase.ACTUATE
@@ -370,6 +383,22 @@ class GraspPlanner(LeafSystem):
         if plan.phase == Phase.DONE:
             return EventStatus.ReachedTermination(self, f"plan done ({plan.reason or 'executed'})")
         return EventStatus.Succeeded()
+
+    def _followed_direction_G(self, context, direction_G: np.ndarray) -> np.ndarray:
+        """The pull direction one update later: turned toward the hand's measured velocity (in G),
+        a first-order filter of time constant `follow_time_constant`; unchanged while the hand
+        is (almost) still, so a part that does not give keeps being pulled the planned way."""
+        p = self._params
+        x = self._arm_state.Eval(context)
+        v_W = self._tcp_velocity(x[:7], x[7:])[3:]
+        speed = float(np.linalg.norm(v_W))
+        if speed < p.follow_min_speed:
+            return direction_G
+        v_G = self._fk(x[:7]).rotation().inverse().multiply(v_W / speed)
+        blend = min(1.0, p.update_period / p.follow_time_constant)
+        turned = (1.0 - blend) * direction_G + blend * v_G
+        norm = float(np.linalg.norm(turned))
+        return turned / norm if norm > 1e-9 else direction_G
 
     def _pull_failure(self, context, plan: PlanState, q: np.ndarray, elapsed: float) -> Outcome | None:
         """Whether the pull under way has failed, from the robot's own sensing only: the pads
@@ -515,13 +544,14 @@ class GraspPlanner(LeafSystem):
         """Velocity servo along the direction of motion (fixed in G), zero stiffness elsewhere."""
         p = self._params
         X_WG = self._fk(q_now)
-        direction_W = X_WG.rotation() @ plan.direction_G
+        direction_G = plan.direction_G if plan.pull_direction_G is None else plan.pull_direction_G
+        direction_W = X_WG.rotation() @ direction_G
         speed = p.pull_speed if pulling else 0.0
         damping_G = np.full(6, p.compliant_damping)
         damping_G[:3] = p.rotational_damping
         # Damping along the pull direction only: B = c I + (B_pull − c) d dᵀ is not diagonal in
         # G, so approximate with per-axis damping weighted by |d| (d is usually close to −z_G).
-        weights = np.abs(plan.direction_G) / max(np.linalg.norm(plan.direction_G), 1e-9)
+        weights = np.abs(direction_G) / max(np.linalg.norm(direction_G), 1e-9)
         damping_G[3:] += (p.pull_damping - p.compliant_damping) * weights
         V_WD = np.concatenate([np.zeros(3), speed * direction_W])
         return TaskSpaceCommand(
