@@ -50,12 +50,13 @@ def _checkpoint_file(path: str) -> Path:
 
 
 def _checkpoint_label(path: Path) -> str:
-    """`aograsp` for the shipped weights, else `aograsp:<file stem or run directory>`."""
+    """`aograsp` for the shipped weights, else `aograsp:<file stem>`, or `aograsp:<run directory>`
+    for a run's best.pt / last.pt / pointscore.pt (a recipe run's result)."""
     from aograsp_drake.learning.scorer import SHIPPED_CHECKPOINT
 
     if SHIPPED_CHECKPOINT.is_file() and path.resolve() == SHIPPED_CHECKPOINT.resolve():
         return Policy.AOGRASP.value
-    return f"{Policy.AOGRASP}:" + (path.parent.name if path.stem in ("best", "last") else path.stem)
+    return f"{Policy.AOGRASP}:" + (path.parent.name if path.stem in ("best", "last", "pointscore") else path.stem)
 
 
 def parse_policies(
