@@ -4,11 +4,12 @@ import numpy as np
 import pytest
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.analysis import Simulator
 
 from aograsp_drake.plant_assembly import MakeArmControllerPlant
 from aograsp_drake.scenario import Scenario
-from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase, min_jerk
+from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase, PlannerParams, PlanState, min_jerk
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
 
 
@@ -75,3 +76,52 @@ def test_min_jerk_profile():
     assert min_jerk(1.0)[0] == pytest.approx(1.0)
     assert min_jerk(0.5)[0] == pytest.approx(0.5)
     assert min_jerk(2.0)[0] == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("follow_time_constant", [0.0, 0.1])
+def test_the_pull_turns_toward_where_the_hand_actually_moves(follow_time_constant):
+    scenario = Scenario()
+    q0 = np.asarray(scenario.robot.initial_positions)
+    plant = MakeArmControllerPlant(scenario.robot.base_pose)
+    planner = GraspPlanner(plant, q0, PlannerParams(follow_time_constant=follow_time_constant))
+    context = planner.CreateDefaultContext()
+    # The hand moves (measured joint velocities only) along some direction other than the planned pull.
+    qdot = np.array([0.3, 0.0, 0.0, 0.2, 0.0, 0.0, 0.0])
+    plant_context = plant.CreateDefaultContext()
+    plant.SetPositions(plant_context, q0)
+    tcp = plant.GetFrameByName("tcp")
+    X_WG = tcp.CalcPoseInWorld(plant_context)
+    J_WG = plant.CalcJacobianTranslationalVelocity(
+        plant_context, JacobianWrtVariable.kQDot, tcp, np.zeros(3), plant.world_frame(), plant.world_frame()
+    )
+    v_W = J_WG @ qdot
+    planned_G = np.array([0.0, 0.0, -1.0])
+    assert np.degrees(np.arccos(np.dot(X_WG.rotation() @ planned_G, v_W) / np.linalg.norm(v_W))) > 45
+    pulling = PlanState(
+        phase=Phase.ACTUATE,
+        X_WG=X_WG,
+        direction_G=planned_G,
+        pull_direction_G=planned_G,
+        q_grasp=q0,
+        actuation_start=0.0,
+        p_WG_actuation_start=X_WG.translation(),
+    )
+    context.SetAbstractState(0, pulling)
+    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([q0, qdot]))
+    planner.GetInputPort("gripper.state").FixValue(context, np.array([0.02, 0.02, 0.0, 0.0]))
+    Simulator(planner, context).AdvanceTo(1.0)  # ten time constants
+    V_WD = planner.GetOutputPort("command").Eval(context).V_WD[3:]
+    assert planner.GetOutputPort("phase").Eval(context)[0] == Phase.ACTUATE
+    angle = np.degrees(np.arccos(np.dot(V_WD, v_W) / (np.linalg.norm(V_WD) * np.linalg.norm(v_W))))
+    if follow_time_constant > 0:
+        assert angle < 1.0  # pulls where the part gives way
+    else:
+        assert np.allclose(V_WD / np.linalg.norm(V_WD), X_WG.rotation() @ planned_G)  # the plan throughout
+
+    # A hand that does not move leaves the pull direction alone.
+    context.SetTime(0.0)
+    context.SetAbstractState(0, pulling)
+    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([q0, np.zeros(7)]))
+    Simulator(planner, context).AdvanceTo(0.5)
+    V_WD = planner.GetOutputPort("command").Eval(context).V_WD[3:]
+    assert np.allclose(V_WD / np.linalg.norm(V_WD), X_WG.rotation() @ planned_G)
