@@ -16,7 +16,9 @@ Phases (as in the paper's real-robot procedure):
     ACTUATE   for `actuation_duration` s, drive the TCP along the proposal's direction of motion,
               fixed in the gripper frame, compliant in every other direction; with
               `follow_time_constant` > 0 the direction turns toward the hand's measured velocity,
-              i.e. where the grasped part gives way (a door's arc, a drawer's rail)
+              i.e. where the grasped part gives way (a door's arc, a drawer's rail); with
+              `probe_in_plane`, a part that does not give way along it is pulled along the
+              directions in the plane of its surface in turn (a sliding door)
     RELEASE   open the gripper
     RETREAT   (a failed attempt with attempts left) back out along the approach, gripper open
     RETURN    joint-space minimum-jerk move home, out of the camera's view, then PERCEIVE again
@@ -61,6 +63,10 @@ from aograsp_drake.vocabulary import Outcome, PathFailure, SkipReason
 
 _logger = logging.getLogger(__name__)
 
+# probe_in_plane: the pull directions tried after the planned one, across the approach axis z_G:
+# along the closing axis y_G first (the pads bear on the part), then along x_G (they may slide).
+_IN_PLANE_DIRECTIONS_G = ((0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (1.0, 0.0, 0.0), (-1.0, 0.0, 0.0))
+
 
 class Phase(enum.IntEnum):
     PERCEIVE = 0
@@ -100,6 +106,12 @@ class PlannerParams:
     # the hand moves faster than follow_min_speed (m/s). 0: the proposal's direction throughout.
     follow_time_constant: float = 0.0
     follow_min_speed: float = 0.02
+    # A part that has not given way along the planned direction after pull_probe_time: pull
+    # along the directions in the plane of its surface instead (across the approach axis,
+    # ±y_G then ±x_G: a sliding door), probe_time each, until one moves the hand
+    # min_pull_progress; the time spent on directions that did not give is added to the pull.
+    probe_in_plane: bool = False
+    probe_time: float = 0.5
     release_time: float = 0.5
     # Attempts per episode; after a failed one the arm backs out, goes home and perceives again.
     max_attempts: int = 1
@@ -147,6 +159,13 @@ class PlanState:
     # The pull's direction in G: the proposal's at the start, then (follow_time_constant > 0)
     # where the hand actually moves.
     pull_direction_G: np.ndarray | None = None
+    # probe_in_plane: the probes tried (0: the planned direction), when and where the current one
+    # started (probe_start < 0: settled, a direction gives or none did), and the time they took.
+    probes: int = 0
+    probe_start: float = -1.0
+    p_WG_probe_start: np.ndarray | None = None
+    probe_time_spent: float = 0.0
+    pull_stuck: bool = False  # every probe failed to move the hand
     X_WRetreatStart: RigidTransform | None = None
     q_return_start: np.ndarray | None = None
     pregrasp_path: PiecewisePolynomial | None = None  # with cloud_obstacles: q(t) to the pre-grasp
@@ -323,6 +342,8 @@ class GraspPlanner(LeafSystem):
 
         if plan.phase == Phase.ACTUATE and p.follow_time_constant > 0:
             plan.pull_direction_G = self._followed_direction_G(context, plan.pull_direction_G)
+        if plan.phase == Phase.ACTUATE and plan.probe_start >= 0:
+            self._probe_if_stuck(plan, q, t)
         if plan.phase == Phase.PERCEIVE and elapsed >= p.perceive_time:
             self._perceive(context, plan, q)
             if plan.X_WG is None:
@@ -351,6 +372,9 @@ class GraspPlanner(LeafSystem):
                     plan.actuation_start = t
                     plan.p_WG_actuation_start = self._fk(q).translation()
                     plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
+                    plan.probes, plan.probe_time_spent, plan.pull_stuck = 0, 0.0, False
+                    plan.probe_start = t if p.probe_in_plane else -1.0
+                    plan.p_WG_probe_start = plan.p_WG_actuation_start
                     go(Phase.ACTUATE)
         elif (
             plan.phase == Phase.ACTUATE
@@ -359,7 +383,7 @@ class GraspPlanner(LeafSystem):
         ):
             plan.actuation_end = t
             fail_attempt(failure, Phase.RELEASE)
-        elif plan.phase == Phase.ACTUATE and elapsed >= p.actuation_duration:
+        elif plan.phase == Phase.ACTUATE and elapsed >= p.actuation_duration + plan.probe_time_spent:
             plan.actuation_end = t
             go(Phase.RELEASE)
         elif plan.phase == Phase.RELEASE and elapsed >= p.release_time:
@@ -400,6 +424,25 @@ class GraspPlanner(LeafSystem):
         norm = float(np.linalg.norm(turned))
         return turned / norm if norm > 1e-9 else direction_G
 
+    def _probe_if_stuck(self, plan: PlanState, q: np.ndarray, t: float) -> None:
+        """At the end of each probe window: settle on the direction if it moved the hand, else
+        pull along the next in-plane direction (or, with none left, mark the pull stuck)."""
+        p = self._params
+        window = p.pull_probe_time if plan.probes == 0 else p.probe_time
+        if t - plan.probe_start < window:
+            return
+        p_WG = self._fk(q).translation()
+        if np.linalg.norm(p_WG - plan.p_WG_probe_start) >= p.min_pull_progress:
+            plan.probe_start = -1.0
+            return
+        plan.probe_time_spent += window
+        if plan.probes >= len(_IN_PLANE_DIRECTIONS_G):
+            plan.probe_start, plan.pull_stuck = -1.0, True
+            return
+        plan.pull_direction_G = np.array(_IN_PLANE_DIRECTIONS_G[plan.probes], dtype=float)
+        plan.probes += 1
+        plan.probe_start, plan.p_WG_probe_start = t, p_WG
+
     def _pull_failure(self, context, plan: PlanState, q: np.ndarray, elapsed: float) -> Outcome | None:
         """Whether the pull under way has failed, from the robot's own sensing only: the pads
         closed up (the part slipped out), or the hand has not moved (the part does not give)."""
@@ -407,6 +450,8 @@ class GraspPlanner(LeafSystem):
         gripper = self._gripper_state.Eval(context)
         if opening_from_travel(gripper[0], gripper[1]) < p.missed_opening:
             return Outcome.SLIPPED
+        if p.probe_in_plane:  # the probes decide: not actuated once none of them moved the hand
+            return Outcome.NOT_ACTUATED if plan.pull_stuck else None
         if elapsed >= p.pull_probe_time:
             progress = np.linalg.norm(self._fk(q).translation() - plan.p_WG_actuation_start)
             if progress < p.min_pull_progress:

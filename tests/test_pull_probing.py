@@ -1,0 +1,105 @@
+"""A sliding door (its part moves along its own face): pulling along the surface normal, as the
+proposal plans, does not move it; probing the directions in the plane of its surface does."""
+
+import json
+
+import numpy as np
+import pytest
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.systems.analysis import Simulator
+
+from aograsp_drake.diagram import MakeEpisodeDiagram
+from aograsp_drake.scenario import Scenario, make_transform
+from aograsp_drake.systems.grasp_planner import Phase
+from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
+
+DOOR_X, DOOR_Z = 0.35, 0.5  # the 2 cm panel's centre; its face toward the robot at x = 0.36
+BAR_X = 0.395  # a vertical 2 x 2 cm bar handle 2.5 cm in front of the face
+
+
+def _box(name: str, size, offset=(0.0, 0.0, 0.0), visual: bool = True) -> str:
+    geometry = f"<geometry><box><size>{' '.join(map(str, size))}</size></box></geometry>"
+    pose = f"<pose>{' '.join(map(str, offset))} 0 0 0</pose>"
+    shape = f'<collision name="{name}">{pose}{geometry}</collision>'
+    return shape + (f'<visual name="{name}">{pose}{geometry}</visual>' if visual else "")
+
+
+SLIDING_DOOR_SDF = f"""<?xml version="1.0"?>
+<sdf version="1.9"><model name="sliding_door">
+  <link name="base"/>
+  <link name="door">
+    <pose>{DOOR_X} 0 {DOOR_Z} 0 0 0</pose>
+    <inertial><mass>2.0</mass><inertia><ixx>0.03</ixx><iyy>0.02</iyy><izz>0.02</izz></inertia></inertial>
+    {_box("panel", (0.02, 0.3, 0.3))}
+    {_box("bar", (0.02, 0.02, 0.16), (BAR_X - DOOR_X, 0.0, 0.0))}
+    {_box("post_top", (0.025, 0.01, 0.01), (0.0225, 0.0, 0.07), visual=False)}
+    {_box("post_bottom", (0.025, 0.01, 0.01), (0.0225, 0.0, -0.07), visual=False)}
+  </link>
+  <joint name="slide" type="prismatic"><parent>base</parent><child>door</child>
+    <axis><xyz>0 1 0</xyz><limit><lower>0</lower><upper>0.3</upper></limit>
+    <dynamics><damping>20.0</damping></dynamics></axis></joint>
+</model></sdf>
+"""
+
+
+def _scenario(tmp_path, probe_in_plane: bool) -> Scenario:
+    (tmp_path / "door.sdf").write_text(SLIDING_DOOR_SDF)
+    metadata = {
+        "joints": [
+            {
+                "name": "slide",
+                "type": "prismatic",
+                "axis": [0, 1, 0],
+                "origin": [DOOR_X, 0, DOOR_Z],
+                "lower": 0.0,
+                "upper": 0.3,
+            }
+        ],
+        "parts": [{"link": "door", "joint": "slide", "kind": "door", "handles": []}],
+        "bbox": {"min": [0.34, -0.15, 0.35], "max": [0.405, 0.15, 0.65]},
+    }
+    (tmp_path / "door.json").write_text(json.dumps(metadata))
+    scenario = Scenario()
+    scenario.object.name = ""
+    scenario.object.model_file = str(tmp_path / "door.sdf")
+    scenario.object.metadata_file = str(tmp_path / "door.json")
+    scenario.object.pose = make_transform([0.0, 0.0, 0.0])  # on the floor: no support block
+    scenario.planner.probe_in_plane = probe_in_plane
+    return scenario
+
+
+def _pull_the_bar(scenario: Scenario) -> tuple[float, Phase]:
+    """Grasps the bar (fingers closing across it, along y) and pulls along the surface normal
+    (+x, toward the robot) as planned; returns the door's travel and the phase reached."""
+    R_WG = RotationMatrix(np.column_stack([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]))
+    X_WG = RigidTransform(R_WG, [BAR_X, 0.0, DOOR_Z])
+    proposal = WorldGraspProposal(X_WG, np.array([0.0, 0.0, -1.0]), 1.0, 1.0, 0, X_WG.translation())
+    diagram = MakeEpisodeDiagram(scenario, fixed_proposals=[proposal])
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    station = diagram.GetSubsystemByName("station")
+    planner = diagram.GetSubsystemByName("planner")
+    t = 0.0
+    while t < 14.0:
+        t += 0.1
+        simulator.AdvanceTo(t)
+        plan = planner.GetOutputPort("plan").Eval(planner.GetMyContextFromRoot(context))
+        if plan.phase in (Phase.RELEASE, Phase.DONE):
+            break
+    q_door = station.GetOutputPort("object.state").Eval(station.GetMyContextFromRoot(context))[0]
+    return float(q_door), plan
+
+
+@pytest.mark.parametrize("probe_in_plane", [False, True], ids=["planned_direction", "probing"])
+def test_a_sliding_door_opens_only_when_the_pull_probes_in_plane(tmp_path, probe_in_plane):
+    travel, plan = _pull_the_bar(_scenario(tmp_path, probe_in_plane))
+    assert plan.phase == Phase.RELEASE, plan.reason  # grasped and pulled to the end
+    if not probe_in_plane:
+        assert abs(travel) < 0.01  # along the normal the door cannot move
+        assert plan.probes == 0
+    else:
+        assert travel > 0.05  # the scenario's prismatic success threshold
+        # It settled on the in-plane direction that opens the door, world +y (the first or the
+        # second probe: the executed grasp may be the proposal turned 180° about its approach).
+        assert plan.probes in (1, 2) and not plan.pull_stuck
+        assert np.allclose(plan.X_WG.rotation() @ plan.pull_direction_G, [0.0, 1.0, 0.0], atol=0.2)
