@@ -39,3 +39,20 @@ def single_torch_thread():
     torch.set_num_threads(1)
     yield
     torch.set_num_threads(previous)
+
+
+def own_object_scenario(tmp_path: Path, name: str, sdf: str, metadata: dict):
+    """The default Scenario with a test's own object (`sdf` text and its metadata, written to
+    tmp_path) standing on the floor at the origin: no support block."""
+    import json
+
+    from aograsp_drake.scenario import Scenario, make_transform
+
+    (tmp_path / f"{name}.sdf").write_text(sdf)
+    (tmp_path / f"{name}.json").write_text(json.dumps(metadata))
+    scenario = Scenario()
+    scenario.object.name = ""
+    scenario.object.model_file = str(tmp_path / f"{name}.sdf")
+    scenario.object.metadata_file = str(tmp_path / f"{name}.json")
+    scenario.object.pose = make_transform([0.0, 0.0, 0.0])
+    return scenario

@@ -2,8 +2,6 @@
 path from the arm's start to the pre-grasp, and the arm goes around it (no link touches it
 before the gripper closes); without the seen scene the same move runs into it."""
 
-import json
-
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform
@@ -12,9 +10,10 @@ from test_motion_planning import Q_GOAL, Q_START
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
 from aograsp_drake.plant_assembly import MakeArmControllerPlant
-from aograsp_drake.scenario import Scenario, make_transform
+from aograsp_drake.scenario import Scenario
 from aograsp_drake.systems.grasp_planner import Phase
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
+from tests.conftest import own_object_scenario
 
 # A block where the straight path's hand passes (x 0.30-0.45, y -0.06-0.06, z 0.255-0.66: the
 # planner test's BLOCK, narrower, so that the seen surface and the occupied depth behind it leave
@@ -42,27 +41,13 @@ OBJECT_SDF = f"""<?xml version="1.0"?>
 
 
 def _scenario(tmp_path, cloud_obstacles: bool) -> Scenario:
-    (tmp_path / "object.sdf").write_text(OBJECT_SDF)
+    joint = {"name": "hinge", "type": "revolute", "axis": [0, 1, 0], "origin": [0.2, 0, 0.05]}
     metadata = {
-        "joints": [
-            {
-                "name": "hinge",
-                "type": "revolute",
-                "axis": [0, 1, 0],
-                "origin": [0.2, 0, 0.05],
-                "lower": 0.0,
-                "upper": 1.5,
-            }
-        ],
+        "joints": [dict(joint, lower=0.0, upper=1.5)],
         "parts": [{"link": "flap", "joint": "hinge", "kind": "lid", "handles": []}],
         "bbox": {"min": [0.175, -0.06, 0.0], "max": [0.45, 0.06, 0.66]},
     }
-    (tmp_path / "object.json").write_text(json.dumps(metadata))
-    scenario = Scenario()
-    scenario.object.name = ""
-    scenario.object.model_file = str(tmp_path / "object.sdf")
-    scenario.object.metadata_file = str(tmp_path / "object.json")
-    scenario.object.pose = make_transform([0.0, 0.0, 0.0])  # on the floor: no support block
+    scenario = own_object_scenario(tmp_path, "object", OBJECT_SDF, metadata)
     scenario.robot.initial_positions = Q_START.tolist()
     scenario.planner.cloud_obstacles = cloud_obstacles
     scenario.planner.planning_timeout = 5.0

@@ -1,17 +1,16 @@
 """The guarded approach: a plate on a slide in the approach path stops the hand on first contact,
 sensed as a Franka senses it (the arm's external joint torques), instead of shoving the plate."""
 
-import json
-
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
-from aograsp_drake.scenario import Scenario, make_transform
+from aograsp_drake.scenario import Scenario
 from aograsp_drake.systems.grasp_planner import Phase
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
+from tests.conftest import own_object_scenario
 
 PLATE_X = 0.35  # centre of the 2 cm plate; its face toward the robot is at x = 0.36
 PLATE_SDF = f"""<?xml version="1.0"?>
@@ -31,18 +30,12 @@ PLATE_SDF = f"""<?xml version="1.0"?>
 
 
 def _scenario(tmp_path, guard_force: float) -> Scenario:
-    (tmp_path / "plate.sdf").write_text(PLATE_SDF)
     metadata = {
         "joints": [{"name": "slide", "type": "prismatic", "axis": [1, 0, 0], "origin": [0, 0, 0]}],
         "parts": [],
         "bbox": {"min": [0.3, -0.15, 0.35], "max": [0.4, 0.15, 0.65]},
     }
-    (tmp_path / "plate.json").write_text(json.dumps(metadata))
-    scenario = Scenario()
-    scenario.object.name = ""
-    scenario.object.model_file = str(tmp_path / "plate.sdf")
-    scenario.object.metadata_file = str(tmp_path / "plate.json")
-    scenario.object.pose = make_transform([0.0, 0.0, 0.0])  # on the floor: no support block
+    scenario = own_object_scenario(tmp_path, "plate", PLATE_SDF, metadata)
     scenario.planner.guard_force = guard_force
     return scenario
 

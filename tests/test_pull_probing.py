@@ -1,17 +1,16 @@
 """A sliding door (its part moves along its own face): pulling along the surface normal, as the
 proposal plans, does not move it; probing the directions in the plane of its surface does."""
 
-import json
-
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
-from aograsp_drake.scenario import Scenario, make_transform
+from aograsp_drake.scenario import Scenario
 from aograsp_drake.systems.grasp_planner import Phase
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
+from tests.conftest import own_object_scenario
 
 DOOR_X, DOOR_Z = 0.35, 0.5  # the 2 cm panel's centre; its face toward the robot at x = 0.36
 BAR_X = 0.395  # a vertical 2 x 2 cm bar handle 2.5 cm in front of the face
@@ -43,27 +42,13 @@ SLIDING_DOOR_SDF = f"""<?xml version="1.0"?>
 
 
 def _scenario(tmp_path, probe_in_plane: bool) -> Scenario:
-    (tmp_path / "door.sdf").write_text(SLIDING_DOOR_SDF)
+    joint = {"name": "slide", "type": "prismatic", "axis": [0, 1, 0], "origin": [DOOR_X, 0, DOOR_Z]}
     metadata = {
-        "joints": [
-            {
-                "name": "slide",
-                "type": "prismatic",
-                "axis": [0, 1, 0],
-                "origin": [DOOR_X, 0, DOOR_Z],
-                "lower": 0.0,
-                "upper": 0.3,
-            }
-        ],
+        "joints": [dict(joint, lower=0.0, upper=0.3)],
         "parts": [{"link": "door", "joint": "slide", "kind": "door", "handles": []}],
         "bbox": {"min": [0.34, -0.15, 0.35], "max": [0.405, 0.15, 0.65]},
     }
-    (tmp_path / "door.json").write_text(json.dumps(metadata))
-    scenario = Scenario()
-    scenario.object.name = ""
-    scenario.object.model_file = str(tmp_path / "door.sdf")
-    scenario.object.metadata_file = str(tmp_path / "door.json")
-    scenario.object.pose = make_transform([0.0, 0.0, 0.0])  # on the floor: no support block
+    scenario = own_object_scenario(tmp_path, "door", SLIDING_DOOR_SDF, metadata)
     scenario.planner.probe_in_plane = probe_in_plane
     return scenario
 
