@@ -50,7 +50,11 @@ def _check_arguments(args) -> None:
     if (args.objects is None) == (args.instances_per_category is None):
         raise ValueError("give either --instances-per-category (procedural objects) or --objects (your own)")
     for flag, value, least in (
-        ("--instances-per-category", args.instances_per_category or 1, 1),
+        (
+            "--instances-per-category",
+            1 if args.instances_per_category is None else args.instances_per_category,
+            1,
+        ),
         ("--states", args.states, 1),
         ("--views", args.views, 1),
         ("--trials-per-state", args.trials_per_state, 1),

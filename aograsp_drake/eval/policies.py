@@ -56,7 +56,9 @@ def _checkpoint_label(path: Path) -> str:
 
     if SHIPPED_CHECKPOINT.is_file() and path.resolve() == SHIPPED_CHECKPOINT.resolve():
         return Policy.AOGRASP.value
-    return f"{Policy.AOGRASP}:" + (path.parent.name if path.stem in ("best", "last", "pointscore") else path.stem)
+    return f"{Policy.AOGRASP}:" + (
+        path.parent.name if path.stem in ("best", "last", "pointscore") else path.stem
+    )
 
 
 def parse_policies(
