@@ -18,15 +18,16 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import shutil
 import sys
 import time
+import types
+import typing
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import yaml
 
-from aograsp_drake.atomic_io import atomic_output, atomic_write_bytes
+from aograsp_drake.atomic_io import atomic_write_bytes
 from aograsp_drake.learning.train import (
     BEST_NAME,
     LAST_NAME,
@@ -94,34 +95,40 @@ class Recipe:
         return dataclasses.asdict(self)
 
 
-def _typed_setting(phase: str, name: str, value, defaults: TrainConfig):
-    """`value` as the type of TrainConfig's `name` (YAML reads 1e-3 as a string, lists for
-    tuples), or a TrainingError that names the phase and the field."""
+def _setting_type(name: str) -> type:
+    """The type TrainConfig declares for `name`, without its Optional (`int | None` -> int)."""
+    declared = typing.get_type_hints(TrainConfig)[name]
+    kinds = [kind for kind in typing.get_args(declared) if kind is not type(None)]
+    kind = kinds[0] if typing.get_origin(declared) is types.UnionType else declared
+    return typing.get_origin(kind) or kind
+
+
+def _typed_setting(phase: str, name: str, value):
+    """`value` as the type TrainConfig declares for `name` (YAML reads 1e-3 as a string, lists
+    for tuples), or a TrainingError that names the phase and the field."""
     where = f"recipe phase {phase!r}: {name}"
     if name in _RESERVED:
         raise TrainingError(f"{where}: set by the recipe or the command, not by a phase's settings")
     fields = {field.name for field in dataclasses.fields(TrainConfig)}
     if name not in fields:
         raise TrainingError(f"{where}: not a training setting (TrainConfig has {', '.join(sorted(fields))})")
-    default = getattr(defaults, name)
+    kind = _setting_type(name)
     try:
-        if isinstance(default, bool):
-            if not isinstance(value, bool):
+        if kind is bool or isinstance(value, bool):  # a bool is neither a number nor a name here
+            if kind is not bool or not isinstance(value, bool):
                 raise ValueError
             return value
-        if isinstance(default, float):
+        if kind is float:
             return float(value)
-        if isinstance(default, int) and not isinstance(value, bool):
+        if kind is int:
             if float(value) != int(float(value)):
                 raise ValueError
             return int(float(value))
-        if isinstance(default, tuple):
+        if kind is tuple:
             return tuple(str(item) for item in ([value] if isinstance(value, str) else value))
-        if default is None and value is not None:
-            return float(value) if "." in str(value) or "e" in str(value).lower() else int(value)
-        return value if default is None or isinstance(value, type(default)) else type(default)(value)
+        return kind(value)
     except (TypeError, ValueError):
-        raise TrainingError(f"{where}: {value!r} is not a valid {type(default).__name__}") from None
+        raise TrainingError(f"{where}: {value!r} is not a valid {kind.__name__}") from None
 
 
 def recipe_from_dict(data: dict, source: str = "recipe") -> Recipe:
@@ -132,7 +139,6 @@ def recipe_from_dict(data: dict, source: str = "recipe") -> Recipe:
     unknown = set(data) - {"seed", "phases"}
     if unknown:
         raise TrainingError(f"{source}: unknown key(s) {', '.join(sorted(unknown))} (known: seed, phases)")
-    defaults = TrainConfig(mode="finetune", data="", out="")
     phases, names = [], []
     for index, entry in enumerate(data["phases"]):
         where = f"{source}: phases[{index}]"
@@ -157,7 +163,7 @@ def recipe_from_dict(data: dict, source: str = "recipe") -> Recipe:
         settings = entry.get("settings") or {}
         if not isinstance(settings, dict):
             raise TrainingError(f"{where}.settings: must be a mapping")
-        typed = {key: _typed_setting(name, key, value, defaults) for key, value in settings.items()}
+        typed = {key: _typed_setting(name, key, value) for key, value in settings.items()}
         phases.append(RecipePhase(name, entry["mode"], steps, init, typed))
         names.append(name)
     seed = data.get("seed", 0)
@@ -305,8 +311,7 @@ def run_recipe(
     final_dir = out_dir / scaled.phases[-1].name
     chosen = final_dir / BEST_NAME if (final_dir / BEST_NAME).is_file() else final_dir / LAST_NAME
     result = out_dir / RESULT_NAME
-    with atomic_output(result) as stream, chosen.open("rb") as source:
-        shutil.copyfileobj(source, stream)
+    atomic_write_bytes(result, chosen.read_bytes())
     summary = {
         "complete": True,
         "phases": {name: _jsonable(value) for name, value in summaries.items()},
