@@ -10,7 +10,7 @@ from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 from aograsp_drake.diagram import MakeEpisodeDiagram
 from aograsp_drake.plant_assembly import OBJECT, PANDA
 from aograsp_drake.robot_models import PANDA_FLANGE_LINK
-from aograsp_drake.scenario import Scenario
+from aograsp_drake.scenario import Scenario, episode_time_limit
 from aograsp_drake.scoring import score_attempts
 from aograsp_drake.station import resolve_scenario_object
 from aograsp_drake.vocabulary import Outcome
@@ -22,7 +22,7 @@ def run_episode(
     record: bool = False,
     fixed_proposals: list | None = None,
 ) -> dict:
-    """Simulates up to `scenario.simulation_duration` seconds (the planner ends the episode
+    """Simulates up to `episode_time_limit(scenario)` seconds (the planner ends the episode
     when it is done) and returns the summary fields. `fixed_proposals`: see MakeEpisodeDiagram."""
     start = time.perf_counter()
     object_files = resolve_scenario_object(scenario)
@@ -62,7 +62,7 @@ def run_episode(
         meshcat.StartRecording(frames_per_second=32.0, set_visualizations_while_recording=False)
     simulator.Initialize()
     sim_start = time.perf_counter()
-    simulator.AdvanceTo(scenario.simulation_duration)
+    simulator.AdvanceTo(episode_time_limit(scenario))
     wall = time.perf_counter() - sim_start
     if meshcat is not None and record:
         meshcat.StopRecording()

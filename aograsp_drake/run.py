@@ -33,7 +33,11 @@ def _parse_args(argv):
         metavar="KEY=VALUE",
         help="override a scenario field, e.g. --set random_seed=3 --set object.name=drawer (repeatable)",
     )
-    parser.add_argument("--duration", type=float, help="override simulation_duration (s)")
+    parser.add_argument(
+        "--duration",
+        type=float,
+        help="override simulation_duration (s per attempt; see planner.max_attempts)",
+    )
     parser.add_argument("--policy", choices=POLICIES, help="override policy.name")
     parser.add_argument(
         "--checkpoint", help="override policy.checkpoint (an AO-Grasp point-score checkpoint)"

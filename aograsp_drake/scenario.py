@@ -164,8 +164,9 @@ def _default_visualization() -> VisualizationConfig:
 @dc.dataclass
 class Scenario:
     random_seed: int = 0
-    # Simulated seconds of the episode.
-    simulation_duration: float = 12.0  # upper bound: the planner ends the episode when done.
+    # Simulated seconds per attempt, an upper bound (the planner ends the episode when it is
+    # done): an episode runs at most planner.max_attempts times this, so retries get their time.
+    simulation_duration: float = 12.0
     simulator_config: SimulatorConfig = dc.field(
         default_factory=lambda: SimulatorConfig(target_realtime_rate=0.0, publish_every_time_step=False)
     )
@@ -184,6 +185,11 @@ class Scenario:
     controller: OscParams = dc.field(default_factory=OscParams)
     task: TaskConfig = dc.field(default_factory=TaskConfig)
     visualization: VisualizationConfig = dc.field(default_factory=_default_visualization)
+
+
+def episode_time_limit(scenario: Scenario) -> float:
+    """The simulated seconds an episode may take: `simulation_duration` for each attempt."""
+    return scenario.simulation_duration * scenario.planner.max_attempts
 
 
 def load_scenario(filename: str | Path, overrides: typing.Sequence[str] = ()) -> Scenario:

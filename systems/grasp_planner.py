@@ -104,13 +104,13 @@ class PlannerParams:
     # Steer the pull toward where the grasped part gives way: the measured hand velocity (from
     # the arm's joint velocities, no object state), low-passed with this time constant (s), once
     # the hand moves faster than follow_min_speed (m/s). 0: the proposal's direction throughout.
-    follow_time_constant: float = 0.0
+    follow_time_constant: float = 0.3
     follow_min_speed: float = 0.02
     # A part that has not given way along the planned direction after pull_probe_time: pull
     # along the directions in the plane of its surface instead (across the approach axis,
     # ±y_G then ±x_G: a sliding door), probe_time each, until one moves the hand
     # min_pull_progress; the time spent on directions that did not give is added to the pull.
-    probe_in_plane: bool = False
+    probe_in_plane: bool = True
     probe_time: float = 0.5
     release_time: float = 0.5
     # Attempts per episode; after a failed one the arm backs out, goes home and perceives again.

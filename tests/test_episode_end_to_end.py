@@ -98,11 +98,11 @@ def test_an_open_door_pushed_shut_is_closed_instead_not_success():
 def test_a_missed_first_attempt_is_retried_with_the_next_proposal():
     """planner.max_attempts = 2: the first scripted grasp closes on air 8 cm in front of the
     handle (missed), the arm backs out, goes home, perceives again and takes the handle grasp,
-    which opens the door. Both attempts are in the summary."""
+    which opens the door. Both attempts are in the summary, and the second had its time: the
+    episode may last max_attempts x simulation_duration (here 2 x 12 s)."""
     name = "cabinet_cylindrical_hinge_left"
     scenario = _scenario(name)
     scenario.planner.max_attempts = 2
-    scenario.simulation_duration = 25.0
     X_OG = _handle_grasp(name)
     in_front = RigidTransform(X_OG.rotation(), X_OG.translation() - 0.08 * X_OG.rotation().col(2))
     summary = run_episode(
@@ -111,6 +111,7 @@ def test_a_missed_first_attempt_is_retried_with_the_next_proposal():
     assert summary["outcome"] == Outcome.SUCCESS and summary["attempt"] == 2, summary
     assert [a["outcome"] for a in summary["attempts"]] == [Outcome.MISSED, Outcome.SUCCESS]
     assert [a["proposal_index"] for a in summary["attempts"]] == [0, 1]
+    assert scenario.simulation_duration < summary["sim_time"] <= 2 * scenario.simulation_duration
 
 
 def test_one_attempt_is_the_papers_protocol():

@@ -342,6 +342,7 @@ def test_realworld_overrides_are_part_of_each_job_and_checked_up_front():
     from aograsp_drake.eval.jobs import job_key
     from aograsp_drake.eval.policies import PolicySpec
     from aograsp_drake.eval.realworld import RealWorldEvalError, episode_scenario, plan_realworld_jobs
+    from aograsp_drake.scenario import episode_time_limit
 
     suite = REPO_ROOT / "scenarios" / "procedural_val"
     specs = [PolicySpec("rigid", "rigid")]
@@ -350,12 +351,12 @@ def test_realworld_overrides_are_part_of_each_job_and_checked_up_front():
         specs,
         suite_dir=suite,
         scenes_per_cell=1,
-        overrides=["planner.max_attempts=3", "simulation_duration=36"],
+        overrides=["planner.max_attempts=3"],
     )
     assert "overrides" not in plain[0]  # without --set the keys are what they were
     assert {job_key(j) for j in plain}.isdisjoint(job_key(j) for j in retried)
     scenario = episode_scenario(retried[0])
-    assert scenario.planner.max_attempts == 3 and scenario.simulation_duration == 36.0
+    assert scenario.planner.max_attempts == 3 and episode_time_limit(scenario) == 36.0
     assert scenario.policy.name == "rigid"
     with pytest.raises(RealWorldEvalError, match="planner.max_attempt"):
         plan_realworld_jobs(specs, suite_dir=suite, overrides=["planner.max_attempt=3"])

@@ -213,10 +213,12 @@ def test_prepare_cloud_centres_in_float64_and_validates():
 
 
 REFERENCE_SCORES = Path(__file__).parent / "data" / "pointscore_reference_scores.npz"
+# The weights those scores were stored with (the default before the recipe's model replaced it).
+REFERENCE_WEIGHTS = Path(__file__).parents[1] / "models" / "aograsp" / "seven_stages.pt"
 
 
 def reference_logits(model: PointScoreNet, points: np.ndarray, shuffle: bool) -> np.ndarray:
-    """The head's pre-sigmoid output per input point: the shipped weights score these boxes
+    """The head's pre-sigmoid output per input point: the reference weights score these boxes
     ~1e-3, where an absolute score tolerance says little, so the logits are compared too."""
     prepared = prepare_cloud(points, shuffle_like_reference=shuffle)
     head = model.point_score
@@ -226,13 +228,13 @@ def reference_logits(model: PointScoreNet, points: np.ndarray, shuffle: bool) ->
     return prepared.to_input_order(logits.numpy())
 
 
-def test_shipped_weights_reproduce_stored_scores():
-    """Scores of the shipped weights on three 4096-point clouds (the last in the authors' shuffled
-    order), stored from the implementation before the speed work of issue 20 (commit 5099bf8):
-    any change to sampling, grouping or the layers' arithmetic beyond float rounding shows here,
-    at batch 1 and batched."""
+def test_reference_weights_reproduce_stored_scores():
+    """Scores of the seven-stage weights (the shipped default until the recipe's model) on
+    three 4096-point clouds (the last in the authors' shuffled order), stored from the
+    implementation before the speed work of issue 20 (commit 5099bf8): any change to sampling,
+    grouping or the layers' arithmetic beyond float rounding shows here, at batch 1 and batched."""
     reference = np.load(REFERENCE_SCORES)
-    model = AOGraspNetworkScorer.from_checkpoint(None).model
+    model = AOGraspNetworkScorer.from_checkpoint(REFERENCE_WEIGHTS).model
     clouds = [object_like_cloud(4096, seed) for seed in range(3)]
     shuffles = (False, False, True)
     for cloud, shuffle, scores, logits in zip(clouds, shuffles, reference["scores"], reference["logits"]):
