@@ -33,6 +33,10 @@ PROCEDURAL_SCENES_PER_CELL = 4
 PROCEDURAL_INSTANCES_PER_CATEGORY = 2
 TABLE_HEIGHT = 0.35  # m: the objects stand on a support block, as on a table.
 ROBOT_STANDOFF = 0.70  # m from the object's front face to the robot's base.
+# m at least from the front of the object as posed (its open parts included) to the robot's
+# base axis: a tall procedural door opened flat reached through the Panda's base (a val
+# Dishwasher's door ended 4 cm from it); the real-world-style scenes keep >= 0.30 m as they are.
+MIN_BASE_CLEARANCE = 0.30
 # Procedural objects stand on a support no higher than TABLE_HEIGHT that keeps their top at most
 # this high: a Panda on the floor 0.7 m in front reaches no handle much above it (a dishwasher
 # stands on the floor, a microwave on the table).
@@ -109,9 +113,12 @@ def _scene_specs(cells, scenes_per_cell: int, seed: int, support_height=_table_h
             object_name = names[i % len(names)]
             metadata = resolve_object(object_name).metadata
             joints = sample_open_joint_state(metadata, rng) if state == "open" else {}
-            X_OC = sample_camera_pose(rng, posed_bbox(metadata, joints))
+            bbox_O = posed_bbox(metadata, joints)
+            X_OC = sample_camera_pose(rng, bbox_O)
             p_WO = np.array([0.0, 0.0, support_height(metadata)])
-            front = float(metadata["bbox"]["max"][0])
+            base_x = max(
+                float(metadata["bbox"]["max"][0]) + ROBOT_STANDOFF, bbox_O[1, 0] + MIN_BASE_CLEARANCE
+            )
             specs.append(
                 SceneSpec(
                     name=f"{state}_{cell.split('=')[1].lower()}_{i}",
@@ -120,7 +127,7 @@ def _scene_specs(cells, scenes_per_cell: int, seed: int, support_height=_table_h
                     object_name=object_name,
                     joint_positions={k: round(float(v), 6) for k, v in sorted(joints.items())},
                     X_WO_translation=tuple(float(v) for v in p_WO),
-                    robot_base_translation=(round(front + ROBOT_STANDOFF, 4), 0.0, 0.0),
+                    robot_base_translation=(round(float(base_x), 4), 0.0, 0.0),
                     camera_translation=tuple(round(float(v), 5) for v in (X_OC[:3, 3] + p_WO)),
                     camera_rpy_deg=_rpy_deg(X_OC[:3, :3]),
                     random_seed=int(rng.integers(2**31)),

@@ -10,9 +10,11 @@ from conftest import REPO_ROOT
 
 from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, split_of_seed
 from aograsp_drake.objects import resolve_object
+from aograsp_drake.objects.viewpoints import posed_bbox
 from aograsp_drake.scenario import load_scenario
 from aograsp_drake.scene_suite import (
     MAX_TOP_HEIGHT,
+    MIN_BASE_CLEARANCE,
     TABLE_HEIGHT,
     write_procedural_suite,
     write_realworld_suite,
@@ -86,3 +88,51 @@ def test_scene_renders_its_object_inside_the_frame(path):
     border = np.concatenate([mask[0], mask[-1], mask[:, 0], mask[:, -1]])
     assert border.mean() < 0.05, "the object is cut by the image border"
     assert np.all(np.isfinite(depth[mask]))
+
+
+def _robot_object_penetrations(path) -> list[tuple[str, str]]:
+    """(robot body, object body) pairs whose collision geometries overlap in the scene's
+    initial state, from SceneGraph's own query."""
+    from aograsp_drake.plant_assembly import GRIPPER, OBJECT, PANDA, body_indices
+    from aograsp_drake.station import MakeStation
+
+    station = MakeStation(load_scenario(path))
+    plant = station.GetSubsystemByName("plant")
+    context = station.CreateDefaultContext()
+    query = station.GetOutputPort("query_object").Eval(context)
+    inspector = query.inspector()
+    robot = set(body_indices(plant, PANDA)) | set(body_indices(plant, GRIPPER))
+    part = set(body_indices(plant, OBJECT))
+    pairs = []
+    for penetration in query.ComputePointPairPenetration():
+        bodies = [
+            plant.GetBodyFromFrameId(inspector.GetFrameId(g)) for g in (penetration.id_A, penetration.id_B)
+        ]
+        indices = {int(b.index()) for b in bodies}
+        if indices & robot and indices & part:
+            pairs.append(tuple(sorted(b.name() for b in bodies)))
+    return pairs
+
+
+def test_open_parts_stand_clear_of_the_robot():
+    """The robot's base stands MIN_BASE_CLEARANCE past the front of the object as posed, its
+    open parts included, in every scene of both suites; so no open door starts inside the arm."""
+    for path in [*SCENES, *DEV_SCENES]:
+        scenario = load_scenario(path)
+        metadata = resolve_object(scenario.object.name).metadata
+        bbox_O = posed_bbox(metadata, scenario.object.joint_positions)
+        p_WO = scenario.object.pose.GetDeterministicValue().translation()
+        base_x = scenario.robot.base_pose.GetDeterministicValue().translation()[0]
+        assert base_x - (bbox_O[1, 0] + p_WO[0]) >= MIN_BASE_CLEARANCE - 1e-3, path.name
+
+
+def test_no_open_part_starts_inside_the_robot():
+    """No robot geometry overlaps the object at the start of any open scene of either suite.
+    Before the clearance rule the dev suite's tallest doors, opened flat, did: open_dishwasher_0,
+    _1 and _2 started inside the gripper, link 1 (21 kN of contact force on it) and link 7."""
+    overlapping = {
+        path.name: pairs
+        for path in [*SCENES, *DEV_SCENES]
+        if path.name.startswith("open") and (pairs := _robot_object_penetrations(path))
+    }
+    assert overlapping == {}

@@ -9,7 +9,7 @@ object:
     door_0_hinge: 1.02558
 robot:
   base_pose:
-    translation: [1.0768, 0, 0]
+    translation: [1.1974, 0, 0]
     rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
 cameras:
   camera0:
