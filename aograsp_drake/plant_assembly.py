@@ -34,7 +34,7 @@ from pydrake.multibody.parsing import (
     ProcessModelDirectives,
 )
 from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
-from pydrake.multibody.tree import FixedOffsetFrame, ModelInstanceIndex, PdControllerGains
+from pydrake.multibody.tree import FixedOffsetFrame, ModelInstanceIndex, MultibodyForces, PdControllerGains
 
 from aograsp_drake import gripper_model
 from aograsp_drake.gripper_geometry import FLANGE_TO_TCP
@@ -53,6 +53,13 @@ GRIPPER = "gripper"
 OBJECT = "object"
 # The frame of the lumped gripper's TCP in the controller plant.
 TCP_FRAME = "tcp"
+# Hinge friction (AddHingeFriction): the in-solver damper's gain, N m s/rad (N s/m). Below the
+# friction limit a part creeps at (resting torque) / this: a lid held by a 2 N m limit against
+# 1.5 N m of gravity moves 0.006 rad in 4 s; a 25 N m dishwasher door, 0.02 rad in 3 s.
+HINGE_FRICTION_DAMPING = 1000.0
+# Joints whose resting torque (gravity and springs) stays below this (N m) over their range get
+# no friction: vertical hinges and horizontal slides, which gravity does not move.
+MIN_GRAVITY_TORQUE = 1e-3
 
 
 class GripperMount:
@@ -150,6 +157,64 @@ def AddPlantContents(plant: MultibodyPlant, contents: PlantContents) -> dict[str
     for box in boxes:
         add_static_box(plant, box)
     return instances
+
+
+def object_resting_torques(
+    object_files: ObjectFiles, X_WO: Transform, joint_positions: dict[str, float], samples: int = 33
+) -> dict[str, float]:
+    """The largest |torque| (N m; N for a slide) that the object's force elements, gravity and
+    its own springs (a drop-down door's counterbalance), exert on each 1-DoF joint at rest over
+    its range, the other joints at `joint_positions`: what a hinge's friction must resist to hold
+    the part anywhere (a plant of the object alone, welded at X_WO)."""
+    plant = MultibodyPlant(0.0)
+    contents = PlantContents(
+        robot_base_pose=None, gripper=GripperMount.NONE, floor=False, object=object_files, X_WO=X_WO
+    )
+    instance = AddPlantContents(plant, dc.replace(contents, object_support=False))[OBJECT]
+    plant.Finalize()
+    context = plant.CreateDefaultContext()
+    forces = MultibodyForces(plant)
+    q = plant.GetPositions(context).copy()
+    joints = [plant.get_joint(index) for index in plant.GetJointIndices(instance)]
+    joints = [joint for joint in joints if joint.num_velocities() == 1]
+    for joint in joints:
+        q[joint.position_start()] = joint_positions.get(joint.name(), 0.0)
+    torques = {}
+    for joint in joints:
+        lower, upper = joint.position_lower_limits()[0], joint.position_upper_limits()[0]
+        if not (np.isfinite(lower) and np.isfinite(upper)):
+            lower, upper = -np.pi, np.pi
+        largest = 0.0
+        for value in np.linspace(lower, upper, samples):
+            q_sample = q.copy()
+            q_sample[joint.position_start()] = value
+            plant.SetPositions(context, q_sample)
+            plant.CalcForceElementsContribution(context, forces)  # springs (gravity is not in it)
+            resting = plant.CalcGravityGeneralizedForces(context) + forces.generalized_forces()
+            largest = max(largest, abs(float(resting[joint.velocity_start()])))
+        torques[joint.name()] = largest
+    return torques
+
+
+def AddHingeFriction(
+    plant: MultibodyPlant, instance: ModelInstanceIndex, resting_torques: dict[str, float], factor: float
+) -> int:
+    """Joints that gravity turns (a lid, a drop-down door, a box flap) hold where they are left,
+    as a real hinge's friction holds them: on each joint whose `resting_torques` entry exceeds
+    MIN_GRAVITY_TORQUE, a joint actuator under the discrete solver's own PD control with no
+    stiffness, a stiff damper, and an effort limit of `factor` times that torque, i.e. Coulomb
+    friction, implicit in the solver; the robot opens the part by exceeding it. Call before
+    Finalize; the instance's desired-state input must then be connected (to zeros) or the
+    dampers are disarmed. Returns the number of joints given friction."""
+    added = 0
+    for name, torque in sorted(resting_torques.items()):
+        if factor <= 0.0 or torque < MIN_GRAVITY_TORQUE:
+            continue
+        joint = plant.GetJointByName(name, instance)
+        actuator = plant.AddJointActuator(f"{name}_friction", joint, effort_limit=factor * torque)
+        actuator.set_controller_gains(PdControllerGains(p=0.0, d=HINGE_FRICTION_DAMPING))
+        added += 1
+    return added
 
 
 def _add_lumped_gripper(plant: MultibodyPlant, panda: ModelInstanceIndex) -> None:

@@ -99,6 +99,11 @@ class ObjectConfig:
     # Bring your own model: a URDF/SDFormat file and its metadata JSON (overrides `name`).
     model_file: str = ""
     metadata_file: str = ""
+    # Parts that gravity turns (lids, drop-down doors, box flaps) stay where they are left, as a
+    # real hinge's friction holds them: each such joint resists motion up to this many times the
+    # largest torque that gravity and the part's own spring exert on it at rest
+    # (plant_assembly.AddHingeFriction). 0: they swing freely.
+    hinge_friction: float = 1.2
 
 
 @dc.dataclass
@@ -383,6 +388,10 @@ def _check_values(scenario: Scenario, filename: Path) -> None:
     if not low <= scenario.gripper.grip_force <= high:
         problems.append(
             f"gripper.grip_force: must be within [{low:g}, {high:g}] N, got {scenario.gripper.grip_force}"
+        )
+    if not 0.0 <= scenario.object.hinge_friction < math.inf:
+        problems.append(
+            f"object.hinge_friction: must be >= 0 and finite, got {scenario.object.hinge_friction}"
         )
     if scenario.perception.num_points < 1:
         problems.append(f"perception.num_points: must be positive, got {scenario.perception.num_points}")

@@ -10,12 +10,15 @@ outputs  `panda.state` (q, v: 14), `panda.external_torque` (7, N m: the contact 
          `object.state`, `contact_results`, `body_poses`, `query_object`, and per camera
          `{name}.depth_image` (ImageDepth32F), `{name}.label_image` (ImageLabel16I),
          `{name}.rgb_image`, `{name}.body_pose_in_world` (X_WB of the camera body).
+Parts that gravity turns are held by hinge friction (`object.hinge_friction`), so an open lid
+or drop-down door stays where the scenario puts it until the robot moves it.
 """
 
 import numpy as np
 from pydrake.geometry import MakeRenderEngineVtk, Meshcat, RenderEngineVtkParams
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant
 from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource
 from pydrake.systems.sensors import CameraConfig, RgbdSensor
 from pydrake.visualization import ApplyVisualizationConfig
 
@@ -25,10 +28,12 @@ from aograsp_drake.plant_assembly import (
     GRIPPER,
     OBJECT,
     PANDA,
+    AddHingeFriction,
     AddPlantContents,
     ConfigureGripper,
     FilterRobotSelfCollisions,
     PlantContents,
+    object_resting_torques,
 )
 from aograsp_drake.scenario import Scenario, ScenarioError
 from aograsp_drake.systems.gripper_driver import GripperDriver
@@ -114,8 +119,16 @@ def MakeStation(
     plant.set_name("plant")
     if object_files is None:
         object_files = resolve_scenario_object(scenario)
-    AddPlantContents(plant, station_contents(scenario, object_files))
+    instances = AddPlantContents(plant, station_contents(scenario, object_files))
     ConfigureGripper(plant, scenario.gripper.grip_force, scenario.gripper.kp, scenario.gripper.kd)
+    held_joints = 0
+    if object_files is not None and scenario.object.hinge_friction > 0:
+        resting_torques = object_resting_torques(
+            object_files, scenario.object.pose, scenario.object.joint_positions
+        )
+        held_joints = AddHingeFriction(
+            plant, instances[OBJECT], resting_torques, scenario.object.hinge_friction
+        )
     plant.Finalize()
     FilterRobotSelfCollisions(plant, scene_graph)
     set_default_state(plant, scenario, has_object=object_files is not None)
@@ -130,6 +143,11 @@ def MakeStation(
     driver.set_name("gripper_driver")
     builder.Connect(driver.get_output_port(), plant.get_desired_state_input_port(gripper))
     builder.ExportInput(driver.get_input_port(), f"{GRIPPER}.command")
+    if held_joints:
+        # The friction dampers act only with a desired state: zero velocity (no stiffness).
+        hold = builder.AddSystem(ConstantVectorSource(np.zeros(2 * held_joints)))
+        hold.set_name("hinge_friction")
+        builder.Connect(hold.get_output_port(), plant.get_desired_state_input_port(instances[OBJECT]))
     builder.ExportOutput(plant.get_state_output_port(gripper), f"{GRIPPER}.state")
     if object_files is not None:
         builder.ExportOutput(
