@@ -56,3 +56,17 @@ def own_object_scenario(tmp_path: Path, name: str, sdf: str, metadata: dict):
     scenario.object.metadata_file = str(tmp_path / f"{name}.json")
     scenario.object.pose = make_transform([0.0, 0.0, 0.0])
     return scenario
+
+
+def library_object_scenario(object_name: str, joint_positions=None):
+    """The default Scenario with a library object in `joint_positions` (closed otherwise) and the
+    Panda 0.70 m in front of it, facing it (the suites' set-up)."""
+    from aograsp_drake.objects import resolve_object
+    from aograsp_drake.scenario import Scenario, make_transform
+
+    scenario = Scenario()
+    scenario.object.name = object_name
+    scenario.object.joint_positions = dict(joint_positions or {})
+    front = resolve_object(object_name).metadata["bbox"]["max"][0]
+    scenario.robot.base_pose = make_transform([front + 0.70, 0.0, 0.0], rpy_deg=[0.0, 0.0, 180.0])
+    return scenario

@@ -6,25 +6,17 @@ import math
 
 import numpy as np
 import pytest
+from conftest import library_object_scenario
 from pydrake.math import RigidTransform, RotationMatrix
 
 from aograsp_drake.episode import run_episode
 from aograsp_drake.grasping.handles import handle_grasp, joint_motion
 from aograsp_drake.objects import resolve_object
-from aograsp_drake.scenario import Scenario, make_transform
+from aograsp_drake.scenario import Scenario
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
 from aograsp_drake.vocabulary import Outcome
 
 PULL_BACK_G = np.array([0.0, 0.0, -1.0])  # the surface normal away from the object, in G
-
-
-def _scenario(object_name: str, joint_positions=None) -> Scenario:
-    scenario = Scenario()
-    scenario.object.name = object_name
-    scenario.object.joint_positions = dict(joint_positions or {})
-    front = resolve_object(object_name).metadata["bbox"]["max"][0]
-    scenario.robot.base_pose = make_transform([front + 0.70, 0.0, 0.0], rpy_deg=[0.0, 0.0, 180.0])
-    return scenario
 
 
 def _proposal(scenario: Scenario, X_OG: RigidTransform) -> WorldGraspProposal:
@@ -39,7 +31,7 @@ def _handle_grasp(object_name: str) -> RigidTransform:
 
 @pytest.mark.parametrize("object_name", ["cabinet_cylindrical_hinge_left", "drawer"])
 def test_handle_grasp_opens_the_part(object_name):
-    scenario = _scenario(object_name)
+    scenario = library_object_scenario(object_name)
     summary = run_episode(scenario, fixed_proposals=[_proposal(scenario, _handle_grasp(object_name))])
     assert summary["outcome"] == "success", summary
     joint = resolve_object(object_name).metadata["joints"][0]
@@ -56,7 +48,7 @@ def test_grasp_on_the_fixed_cabinet_body_is_not_actuated():
     name = "cabinet_cylindrical_hinge_left"
     metadata = resolve_object(name).metadata
     (joint,) = metadata["joints"]
-    scenario = _scenario(name, {joint["name"]: math.radians(90.0)})
+    scenario = library_object_scenario(name, {joint["name"]: math.radians(90.0)})
     wall, depth, height = (metadata["params"][k] for k in ("wall", "depth", "height"))
     R_OG = RotationMatrix(np.column_stack([[0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]]))
     X_OG = RigidTransform(R_OG, [depth / 2 - 0.015, 0.1, height - wall / 2])
@@ -66,7 +58,7 @@ def test_grasp_on_the_fixed_cabinet_body_is_not_actuated():
 
 
 def test_no_feasible_grasp_ends_cleanly():
-    scenario = _scenario("drawer")
+    scenario = library_object_scenario("drawer")
     far_away = RigidTransform(RotationMatrix(), [5.0, 5.0, 5.0])
     summary = run_episode(scenario, fixed_proposals=[_proposal(scenario, far_away)])
     assert summary["outcome"] == "no_feasible_grasp"
@@ -79,7 +71,7 @@ def test_an_open_door_pushed_shut_is_closed_instead_not_success():
     name = "cabinet_cylindrical_hinge_left"
     (joint,) = resolve_object(name).metadata["joints"]
     (part,) = [p for p in resolve_object(name).metadata["parts"] if p["handles"]][:1]
-    scenario = _scenario(name, {joint["name"]: math.radians(40.0)})
+    scenario = library_object_scenario(name, {joint["name"]: math.radians(40.0)})
     X_OP = joint_motion(joint, math.radians(40.0))
     X_OG = RigidTransform(handle_grasp(part["handles"][0], X_OP))
     X_WG = scenario.object.pose.GetDeterministicValue() @ X_OG
@@ -101,7 +93,7 @@ def test_a_missed_first_attempt_is_retried_with_the_next_proposal():
     which opens the door. Both attempts are in the summary, and the second had its time: the
     episode may last max_attempts x simulation_duration (here 2 x 12 s)."""
     name = "cabinet_cylindrical_hinge_left"
-    scenario = _scenario(name)
+    scenario = library_object_scenario(name)
     scenario.planner.max_attempts = 2
     X_OG = _handle_grasp(name)
     in_front = RigidTransform(X_OG.rotation(), X_OG.translation() - 0.08 * X_OG.rotation().col(2))
@@ -117,7 +109,7 @@ def test_a_missed_first_attempt_is_retried_with_the_next_proposal():
 def test_one_attempt_is_the_papers_protocol():
     """The default (max_attempts = 1): the same missed first grasp ends the episode."""
     name = "cabinet_cylindrical_hinge_left"
-    scenario = _scenario(name)
+    scenario = library_object_scenario(name)
     X_OG = _handle_grasp(name)
     in_front = RigidTransform(X_OG.rotation(), X_OG.translation() - 0.08 * X_OG.rotation().col(2))
     summary = run_episode(

@@ -4,23 +4,14 @@ them until the robot moves them; vertical hinges and slides get none."""
 import math
 
 import pytest
-from conftest import REPO_ROOT
+from conftest import REPO_ROOT, library_object_scenario
 from pydrake.systems.analysis import Simulator
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
 from aograsp_drake.objects import resolve_object
 from aograsp_drake.plant_assembly import OBJECT, object_resting_torques
-from aograsp_drake.scenario import Scenario, ScenarioError, load_scenario, make_transform
+from aograsp_drake.scenario import ScenarioError, load_scenario
 from aograsp_drake.station import MakeStation
-
-
-def _scenario(object_name: str, joint_positions=None) -> Scenario:
-    scenario = Scenario()
-    scenario.object.name = object_name
-    scenario.object.joint_positions = dict(joint_positions or {})
-    front = resolve_object(object_name).metadata["bbox"]["max"][0]
-    scenario.robot.base_pose = make_transform([front + 0.70, 0.0, 0.0], rpy_deg=[0.0, 0.0, 180.0])
-    return scenario
 
 
 def _hinge(object_name: str) -> str:
@@ -37,7 +28,7 @@ def test_only_joints_that_gravity_turns_get_friction():
         "cabinet_cylindrical_hinge_down",
     )
     for name in names:
-        scenario = _scenario(name)
+        scenario = library_object_scenario(name)
         torques[name] = object_resting_torques(
             resolve_object(name), scenario.object.pose, scenario.object.joint_positions
         )[_hinge(name)]
@@ -61,7 +52,7 @@ def test_a_lifted_door_stays_where_it_is_left(hinge_friction):
     """A lift-up door opened 45°, the arm holding still for 2 s: held by its hinge's friction it
     stays within 0.01 rad; without friction it falls shut."""
     name = "cabinet_cylindrical_hinge_up"
-    scenario = _scenario(name, {_hinge(name): math.radians(45.0)})
+    scenario = library_object_scenario(name, {_hinge(name): math.radians(45.0)})
     scenario.object.hinge_friction = hinge_friction
     diagram = MakeEpisodeDiagram(scenario, hold_still=True)
     simulator = Simulator(diagram)
