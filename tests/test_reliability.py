@@ -293,6 +293,29 @@ def test_item7_the_job_key_is_the_resolved_scene_and_its_content(tmp_path, monke
     assert [job_key(j) for j in plan_realworld_jobs(specs, suite_dir=suite)] != absolute
 
 
+def test_the_job_key_names_weights_by_content_not_location(tmp_path):
+    """The same weights in another directory (another clone) are the same job; other weights
+    under the same label are not."""
+    from aograsp_drake.eval.jobs import job_key
+    from aograsp_drake.eval.policies import parse_policies
+    from aograsp_drake.eval.realworld import plan_realworld_jobs
+
+    suite = _suite(tmp_path, "closed_box_0,closed,category=Box,Box:100000\n")
+    (suite / "closed_box_0.yaml").write_bytes((PROCEDURAL_VAL / "closed_box_0.yaml").read_bytes())
+    models = PROCEDURAL_VAL.parents[1] / "models" / "aograsp"
+    shipped = models / "seven_stages.pt"
+    (tmp_path / "elsewhere").mkdir()
+    copy = tmp_path / "elsewhere" / "seven_stages.pt"
+    copy.write_bytes(shipped.read_bytes())
+
+    def keys(checkpoint):
+        return [job_key(j) for j in plan_realworld_jobs(parse_policies("aograsp", [str(checkpoint)]), suite)]
+
+    assert keys(copy) == keys(shipped)
+    copy.write_bytes((models / "pointscore.pt").read_bytes())
+    assert keys(copy) != keys(shipped)
+
+
 @pytest.mark.parametrize(
     "header, rows, expected",
     [

@@ -39,7 +39,12 @@ class JobsNotSetUp(Exception):
 
 
 def job_key(job: dict) -> str:
-    return hashlib.sha256(json.dumps(job, sort_keys=True).encode()).hexdigest()[:16]
+    """The hash of the job's inputs. A policy's checkpoint enters by its content hash and label,
+    not by where the file lies, so the same weights resume in another clone or directory."""
+    keyed = dict(job)
+    if isinstance(job.get("policy"), dict):
+        keyed["policy"] = {k: v for k, v in job["policy"].items() if k != "checkpoint"}
+    return hashlib.sha256(json.dumps(keyed, sort_keys=True).encode()).hexdigest()[:16]
 
 
 class ResultStore:
