@@ -1,5 +1,6 @@
 """Build, simulate and summarise one scenario episode."""
 
+import collections
 import time
 
 import numpy as np
@@ -100,6 +101,10 @@ def _score(diagram, context, scenario: Scenario) -> dict:
     joint_types = {part.link: part.joint_type for part in monitor.parts()}
     fields = score_attempts(attempts, [*record.previous_attempts, record], joint_types, scenario.task)
     fields["proposals_skipped"] = len(plan.skipped)
+    # Why they were skipped (SkipReason names, counted over all attempts).
+    fields["skip_reasons"] = dict(
+        sorted(collections.Counter(str(reason) for _, reason in plan.skipped).items())
+    )
     fields["guarded_stops"] = plan.guarded_stops
     fields["planning_time_s"] = round(plan.planning_time_s, 3)
     fields["phase_reached"] = plan.phase.name.lower()

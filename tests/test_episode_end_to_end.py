@@ -63,6 +63,7 @@ def test_no_feasible_grasp_ends_cleanly():
     summary = run_episode(scenario, fixed_proposals=[_proposal(scenario, far_away)])
     assert summary["outcome"] == "no_feasible_grasp"
     assert summary["proposals_skipped"] == 1
+    assert summary["skip_reasons"] == {"unreachable": 1}
 
 
 def test_an_open_door_pushed_shut_is_closed_instead_not_success():

@@ -382,3 +382,31 @@ def test_realworld_report_says_where_failed_episodes_ended():
     section = markdown.split("## Where the failed episodes ended")[1]
     # planning 1, close 2, pull 2, other 0; 2 of the failures stopped on contact.
     assert "| rigid | 1 | 2 | 2 | 0 | 2 |" in section
+    assert "## Why no proposal was feasible" not in markdown  # records without skip_reasons
+
+
+def test_realworld_report_counts_why_no_proposal_was_feasible():
+    def record(outcome, skip_reasons):
+        return dict(
+            protocol="realworld",
+            scene="s",
+            state="open",
+            cell="hinge=up",
+            object="o",
+            policy="aograsp",
+            success=False,
+            outcome=outcome,
+            skip_reasons=skip_reasons,
+        )
+
+    records = [
+        record("no_feasible_grasp", {"unreachable": 10}),
+        record("no_feasible_grasp", {"collision": 4, "unreachable": 6}),
+        record("missed", {"unreachable": 3}),  # a grasp was found: not counted
+    ]
+    markdown, _ = build_report("realworld", records, "t", paper_suite=False)
+    section = markdown.split("## Why no proposal was feasible (planning)")[1]
+    assert (
+        "| policy | no_feasible_grasp episodes | proposals: collision | proposals: unreachable |" in section
+    )
+    assert "| aograsp | 2 | 4 | 16 |" in section
