@@ -202,6 +202,8 @@ def test_realworld_evaluation_runs_suite_scenes_with_the_arm(tmp_path):
     episodes = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
     assert [e["policy"] for e in episodes] == ["rigid", "random"]
     assert all(e["scene"] == "closed_cylindrical_0" and e["outcome"] for e in episodes)
+    # Every record says why proposals were passed over (a count per SkipReason, maybe none).
+    assert all(isinstance(e["skip_reasons"], dict) for e in episodes)
     totals = {
         r["policy"]: int(r["n"])
         for r in _rows(out / "tables.csv")

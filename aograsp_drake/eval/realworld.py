@@ -160,6 +160,7 @@ def run_realworld_job(job: dict, meshcat=None) -> list[dict]:
         "wall_time",
         "realtime_factor",
         "proposals_skipped",
+        "skip_reasons",
         "joint_closing",
         "attempt",
         "attempts",
