@@ -53,6 +53,9 @@ GRIPPER = "gripper"
 OBJECT = "object"
 # The frame of the lumped gripper's TCP in the controller plant.
 TCP_FRAME = "tcp"
+# A horizontal hinge this close (m) above the object's bottom is a drop-down door's: the
+# support stops at its hinge line (object_support_box).
+DROP_DOOR_HINGE_HEIGHT = 0.05
 # Hinge friction (AddHingeFriction): the in-solver damper's gain, N m s/rad (N s/m). Below the
 # friction limit a part creeps at (resting torque) / this: a lid held by a 2 N m limit against
 # 1.5 N m of gravity moves 0.006 rad in 4 s; a 25 N m dishwasher door, 0.02 rad in 3 s.
@@ -283,9 +286,17 @@ def object_support_box(X_WO: RigidTransform, metadata: dict) -> StaticBox | None
     if height <= 1e-3 or not bbox:
         return None
     lower, upper = np.asarray(bbox["min"], float), np.asarray(bbox["max"], float)
-    # Cover the carcass footprint (handles stick out in front; keep the support behind them).
-    size = (upper[0] - lower[0] - 0.02, upper[1] - lower[1], height)
-    center_O = np.array([(upper[0] + lower[0]) / 2 - 0.01, (upper[1] + lower[1]) / 2, -height / 2])
+    # Cover the carcass footprint (handles stick out in front; keep the support behind them),
+    # and stop at the hinge line of a door hinged along its bottom edge: opening, its front
+    # edge swings down past the hinge's height, as over a table's edge (a support under it
+    # held the door inside itself by up to 17 mm, and the contact pushed it shut).
+    set_back = 0.02
+    for joint in metadata.get("joints", []):
+        horizontal = joint.get("type") == "revolute" and abs(joint["axis"][2]) < 0.1
+        if horizontal and joint["origin"][2] - lower[2] < DROP_DOOR_HINGE_HEIGHT:
+            set_back = max(set_back, upper[0] - joint["origin"][0])
+    size = (upper[0] - lower[0] - set_back, upper[1] - lower[1], height)
+    center_O = np.array([(upper[0] + lower[0]) / 2 - set_back / 2, (upper[1] + lower[1]) / 2, -height / 2])
     return StaticBox("object_support", X_WO @ RigidTransform(center_O), size, (0.55, 0.45, 0.35, 1.0))
 
 

@@ -90,9 +90,9 @@ def test_scene_renders_its_object_inside_the_frame(path):
     assert np.all(np.isfinite(depth[mask]))
 
 
-def _robot_object_penetrations(path) -> list[tuple[str, str]]:
-    """(robot body, object body) pairs whose collision geometries overlap in the scene's
-    initial state, from SceneGraph's own query."""
+def _object_penetrations(path) -> list[tuple[str, str]]:
+    """(body, object body) pairs whose collision geometries overlap in the scene's initial
+    state, the other body the robot's or the world's (floor, support), from SceneGraph's query."""
     from aograsp_drake.plant_assembly import GRIPPER, OBJECT, PANDA, body_indices
     from aograsp_drake.station import MakeStation
 
@@ -101,7 +101,7 @@ def _robot_object_penetrations(path) -> list[tuple[str, str]]:
     context = station.CreateDefaultContext()
     query = station.GetOutputPort("query_object").Eval(context)
     inspector = query.inspector()
-    robot = set(body_indices(plant, PANDA)) | set(body_indices(plant, GRIPPER))
+    others = {*body_indices(plant, PANDA), *body_indices(plant, GRIPPER), int(plant.world_body().index())}
     part = set(body_indices(plant, OBJECT))
     pairs = []
     for penetration in query.ComputePointPairPenetration():
@@ -109,7 +109,7 @@ def _robot_object_penetrations(path) -> list[tuple[str, str]]:
             plant.GetBodyFromFrameId(inspector.GetFrameId(g)) for g in (penetration.id_A, penetration.id_B)
         ]
         indices = {int(b.index()) for b in bodies}
-        if indices & robot and indices & part:
+        if indices & others and indices & part:
             pairs.append(tuple(sorted(b.name() for b in bodies)))
     return pairs
 
@@ -126,13 +126,15 @@ def test_open_parts_stand_clear_of_the_robot():
         assert base_x - (bbox_O[1, 0] + p_WO[0]) >= MIN_BASE_CLEARANCE - 1e-3, path.name
 
 
-def test_no_open_part_starts_inside_the_robot():
-    """No robot geometry overlaps the object at the start of any open scene of either suite.
-    Before the clearance rule the dev suite's tallest doors, opened flat, did: open_dishwasher_0,
-    _1 and _2 started inside the gripper, link 1 (21 kN of contact force on it) and link 7."""
+def test_no_open_part_starts_inside_the_robot_or_its_support():
+    """No robot, floor or support geometry overlaps the object at the start of any open scene of
+    either suite. Before the clearance rule the dev suite's tallest doors, opened flat, did
+    (open_dishwasher_0, _1 and _2 started inside the gripper, link 1 at 21 kN, link 7); before
+    the support stopped at a drop-down door's hinge line, all 8 open hinge-down cabinets and 5 of
+    the 8 open toaster ovens started with the door 1–17 mm inside the table, which shut it."""
     overlapping = {
         path.name: pairs
         for path in [*SCENES, *DEV_SCENES]
-        if path.name.startswith("open") and (pairs := _robot_object_penetrations(path))
+        if path.name.startswith("open") and (pairs := _object_penetrations(path))
     }
     assert overlapping == {}
