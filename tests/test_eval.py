@@ -364,19 +364,24 @@ def test_realworld_overrides_are_part_of_each_job_and_checked_up_front():
         plan_realworld_jobs(specs, suite_dir=suite, overrides=["planner.max_attempt=3"])
 
 
+def _arm_record(outcome: str, policy: str = "rigid", **fields) -> dict:
+    """One realworld episode record of a closed cabinet scene, as the reports read it."""
+    return dict(
+        protocol="realworld",
+        scene="s",
+        state="closed",
+        cell="handle=cylindrical",
+        object="o",
+        policy=policy,
+        success=outcome == "success",
+        outcome=outcome,
+        **fields,
+    )
+
+
 def test_realworld_report_says_where_failed_episodes_ended():
     def record(outcome, guarded_stops=0):
-        return dict(
-            protocol="realworld",
-            scene="s",
-            state="closed",
-            cell="handle=cylindrical",
-            object="o",
-            policy="rigid",
-            success=outcome == "success",
-            outcome=outcome,
-            guarded_stops=guarded_stops,
-        )
+        return _arm_record(outcome, guarded_stops=guarded_stops)
 
     records = [record("success"), record("missed", 1), record("missed"), record("no_feasible_grasp")]
     records += [record("closed_instead"), record("slipped", 1)]
@@ -389,17 +394,7 @@ def test_realworld_report_says_where_failed_episodes_ended():
 
 def test_realworld_report_counts_why_no_proposal_was_feasible():
     def record(outcome, skip_reasons):
-        return dict(
-            protocol="realworld",
-            scene="s",
-            state="open",
-            cell="hinge=up",
-            object="o",
-            policy="aograsp",
-            success=False,
-            outcome=outcome,
-            skip_reasons=skip_reasons,
-        )
+        return _arm_record(outcome, policy="aograsp", skip_reasons=skip_reasons)
 
     records = [
         record("no_feasible_grasp", {"unreachable": 10}),
