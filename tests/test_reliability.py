@@ -396,13 +396,20 @@ def _alive(pid: int) -> bool:
 
 
 def _start_worker_script(tmp_path: Path):
+    import signal
     import subprocess
     import sys
     import time
 
     script = tmp_path / "workers.py"
     script.write_text(WORKER_SCRIPT)
-    parent = subprocess.Popen([sys.executable, str(script), str(tmp_path)], start_new_session=True)
+    # As from a terminal: SIGINT at its default (a process started with it ignored, as a test
+    # runner's child may be, would ignore Ctrl-C, and Python would never install its handler).
+    parent = subprocess.Popen(
+        [sys.executable, str(script), str(tmp_path)],
+        start_new_session=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
     deadline = time.monotonic() + 60
     while not (tmp_path / "started_0").exists():
         assert time.monotonic() < deadline and parent.poll() is None, "the worker never started its job"
