@@ -62,7 +62,7 @@ DROP_DOOR_HINGE_HEIGHT = 0.05
 HINGE_FRICTION_DAMPING = 1000.0
 # Joints whose resting torque (gravity and springs) stays below this (N m) over their range get
 # no friction: vertical hinges and horizontal slides, which gravity does not move.
-MIN_GRAVITY_TORQUE = 1e-3
+MIN_RESTING_TORQUE = 1e-3
 
 
 class GripperMount:
@@ -171,9 +171,14 @@ def object_resting_torques(
     the part anywhere (a plant of the object alone, welded at X_WO)."""
     plant = MultibodyPlant(0.0)
     contents = PlantContents(
-        robot_base_pose=None, gripper=GripperMount.NONE, floor=False, object=object_files, X_WO=X_WO
+        robot_base_pose=None,
+        gripper=GripperMount.NONE,
+        floor=False,
+        object=object_files,
+        X_WO=X_WO,
+        object_support=False,
     )
-    instance = AddPlantContents(plant, dc.replace(contents, object_support=False))[OBJECT]
+    instance = AddPlantContents(plant, contents)[OBJECT]
     plant.Finalize()
     context = plant.CreateDefaultContext()
     forces = MultibodyForces(plant)
@@ -204,14 +209,16 @@ def AddHingeFriction(
 ) -> int:
     """Joints that gravity turns (a lid, a drop-down door, a box flap) hold where they are left,
     as a real hinge's friction holds them: on each joint whose `resting_torques` entry exceeds
-    MIN_GRAVITY_TORQUE, a joint actuator under the discrete solver's own PD control with no
+    MIN_RESTING_TORQUE, a joint actuator under the discrete solver's own PD control with no
     stiffness, a stiff damper, and an effort limit of `factor` times that torque, i.e. Coulomb
     friction, implicit in the solver; the robot opens the part by exceeding it. Call before
     Finalize; the instance's desired-state input must then be connected (to zeros) or the
     dampers are disarmed. Returns the number of joints given friction."""
+    if factor <= 0.0:
+        return 0
     added = 0
     for name, torque in sorted(resting_torques.items()):
-        if factor <= 0.0 or torque < MIN_GRAVITY_TORQUE:
+        if torque < MIN_RESTING_TORQUE:
             continue
         joint = plant.GetJointByName(name, instance)
         actuator = plant.AddJointActuator(f"{name}_friction", joint, effort_limit=factor * torque)

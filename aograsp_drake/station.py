@@ -144,8 +144,10 @@ def MakeStation(
     builder.Connect(driver.get_output_port(), plant.get_desired_state_input_port(gripper))
     builder.ExportInput(driver.get_input_port(), f"{GRIPPER}.command")
     if held_joints:
-        # The friction dampers act only with a desired state: zero velocity (no stiffness).
-        hold = builder.AddSystem(ConstantVectorSource(np.zeros(2 * held_joints)))
+        # The friction dampers act only with a desired state: zero velocity (no stiffness). The
+        # port has a (q, v) pair for every actuator of the object, its own model's ones too.
+        size = 2 * plant.num_actuators(instances[OBJECT])
+        hold = builder.AddSystem(ConstantVectorSource(np.zeros(size)))
         hold.set_name("hinge_friction")
         builder.Connect(hold.get_output_port(), plant.get_desired_state_input_port(instances[OBJECT]))
     builder.ExportOutput(plant.get_state_output_port(gripper), f"{GRIPPER}.state")

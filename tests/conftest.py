@@ -63,10 +63,11 @@ def library_object_scenario(object_name: str, joint_positions=None):
     Panda 0.70 m in front of it, facing it (the suites' set-up)."""
     from aograsp_drake.objects import resolve_object
     from aograsp_drake.scenario import Scenario, make_transform
+    from aograsp_drake.scene_suite import ROBOT_STANDOFF
 
     scenario = Scenario()
     scenario.object.name = object_name
     scenario.object.joint_positions = dict(joint_positions or {})
     front = resolve_object(object_name).metadata["bbox"]["max"][0]
-    scenario.robot.base_pose = make_transform([front + 0.70, 0.0, 0.0], rpy_deg=[0.0, 0.0, 180.0])
+    scenario.robot.base_pose = make_transform([front + ROBOT_STANDOFF, 0.0, 0.0], rpy_deg=[0.0, 0.0, 180.0])
     return scenario

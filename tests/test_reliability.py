@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import REPO_ROOT
 
 from aograsp_drake.scenario import ScenarioError, load_scenario
 
@@ -302,7 +303,7 @@ def test_the_job_key_names_weights_by_content_not_location(tmp_path):
 
     suite = _suite(tmp_path, "closed_box_0,closed,category=Box,Box:100000\n")
     (suite / "closed_box_0.yaml").write_bytes((PROCEDURAL_VAL / "closed_box_0.yaml").read_bytes())
-    models = PROCEDURAL_VAL.parents[1] / "models" / "aograsp"
+    models = REPO_ROOT / "models" / "aograsp"
     shipped = models / "seven_stages.pt"
     (tmp_path / "elsewhere").mkdir()
     copy = tmp_path / "elsewhere" / "seven_stages.pt"
