@@ -130,6 +130,10 @@ class PlannerParams:
     path_speed_fraction: float = 0.3
     ik_position_tolerance: float = 0.001  # m per axis
     ik_orientation_tolerance_deg: float = 2.0
+    # On joint-space moves and the approach, the controller tracks the planned postures in full
+    # joint space (TaskSpaceCommand.track_posture), not only in the task's null space: without
+    # it the arm could drift onto the stretched-elbow branch and stop 1-2 cm off the grasp.
+    track_posture: bool = True
 
 
 @dc.dataclass
@@ -549,22 +553,33 @@ class GraspPlanner(LeafSystem):
             t_path = min(elapsed, plan.move_time)
             q = plan.pregrasp_path.value(t_path).ravel()
             qdot = plan.pregrasp_path.EvalDerivative(t_path, 1).ravel()
-            command = TaskSpaceCommand(X_WD=self._fk(q), V_WD=self._tcp_velocity(q, qdot), posture=q)
+            command = self._joint_path_command(q, qdot)
         elif plan.phase == Phase.PREGRASP:
             s, ds = min_jerk(elapsed / plan.move_time)
             q = plan.q_start + s * (plan.q_pregrasp - plan.q_start)
             qdot = ds / plan.move_time * (plan.q_pregrasp - plan.q_start)
-            command = TaskSpaceCommand(X_WD=self._fk(q), V_WD=self._tcp_velocity(q, qdot), posture=q)
+            command = self._joint_path_command(q, qdot)
         elif plan.phase == Phase.APPROACH:
             s, ds = min_jerk(elapsed / p.approach_time)
             p_start, p_end = plan.X_WPregrasp.translation(), plan.X_WG.translation()
             X_WD = RigidTransform(plan.X_WG.rotation(), p_start + s * (p_end - p_start))
             V_WD = np.concatenate([np.zeros(3), ds / p.approach_time * (p_end - p_start)])
             posture = plan.q_pregrasp + s * (plan.q_grasp - plan.q_pregrasp)
-            command = TaskSpaceCommand(X_WD=X_WD, V_WD=V_WD, posture=posture)
+            command = TaskSpaceCommand(
+                X_WD=X_WD,
+                V_WD=V_WD,
+                posture=posture,
+                track_posture=p.track_posture,
+                posture_velocity=ds / p.approach_time * (plan.q_grasp - plan.q_pregrasp),
+            )
         elif plan.phase in (Phase.CLOSE,) and plan.X_WG is not None:
-            X_WD = plan.X_WGuardedStop if plan.X_WGuardedStop is not None else plan.X_WG
-            command = TaskSpaceCommand(X_WD=X_WD, posture=plan.q_grasp)
+            # After a guarded stop the grasp posture is ahead of the hand: null space only.
+            stopped = plan.X_WGuardedStop is not None
+            command = TaskSpaceCommand(
+                X_WD=plan.X_WGuardedStop if stopped else plan.X_WG,
+                posture=plan.q_grasp,
+                track_posture=p.track_posture and not stopped,
+            )
         elif plan.phase in (Phase.ACTUATE, Phase.RELEASE) and plan.X_WG is not None:
             command = self._pull_command(q_now, plan, pulling=plan.phase == Phase.ACTUATE)
         elif plan.phase == Phase.RETREAT and plan.X_WRetreatStart is not None:
@@ -579,11 +594,21 @@ class GraspPlanner(LeafSystem):
             s, ds = min_jerk(elapsed / plan.move_time)
             q = plan.q_return_start + s * (self._home - plan.q_return_start)
             qdot = ds / plan.move_time * (self._home - plan.q_return_start)
-            command = TaskSpaceCommand(X_WD=self._fk(q), V_WD=self._tcp_velocity(q, qdot), posture=q)
+            command = self._joint_path_command(q, qdot)
         else:
             hold = self._home if plan.phase == Phase.PERCEIVE else q_now
             command = TaskSpaceCommand(X_WD=self._fk(hold), posture=hold)
         output.set_value(command)
+
+    def _joint_path_command(self, q: np.ndarray, qdot: np.ndarray) -> TaskSpaceCommand:
+        """Follow a joint-space path q(t): its TCP pose and velocity, and q itself as posture."""
+        return TaskSpaceCommand(
+            X_WD=self._fk(q),
+            V_WD=self._tcp_velocity(q, qdot),
+            posture=q,
+            track_posture=self._params.track_posture,
+            posture_velocity=qdot,
+        )
 
     def _pull_command(self, q_now: np.ndarray, plan: PlanState, pulling: bool) -> TaskSpaceCommand:
         """Velocity servo along the direction of motion (fixed in G), zero stiffness elsewhere."""

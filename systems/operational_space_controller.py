@@ -10,6 +10,7 @@ Control law (G = TCP frame, D = desired TCP frame; vectors [rotation; translatio
     F_G  = K ⊙ e_G + B ⊙ (V_des_G − V_G) + F_ff_G   wrench in G, per-axis stiffness K and damping B
     F_W  = blockdiag(R_WG, R_WG) F_G
     τ    = Jᵀ F_W + C(q, v) v − τ_g(q) + (I − Jᵀ J̄ᵀ) τ_posture + τ_limits
+(or τ_posture unprojected when the command tracks its posture: a planned joint trajectory)
 with J̄ = M⁻¹ Jᵀ Λ the dynamically consistent inverse, Λ = (J M⁻¹ Jᵀ + λ I)⁻¹ (λ keeps it
 finite near singularities), τ_posture a joint PD toward a posture, τ_limits a spring that
 pushes away from joint limits inside a margin; τ is clipped to the Panda's torque limits.
@@ -43,6 +44,12 @@ class TaskSpaceCommand:
     damping_G: np.ndarray | None = None  # None: critically damped from the task-space inertia.
     wrench_G: np.ndarray = dc.field(default_factory=lambda: np.zeros(6))  # Feed-forward wrench in G.
     posture: np.ndarray | None = None  # Null-space joint target; None: the controller's default.
+    # The posture is the planned joint trajectory itself (consistent with X_WD): track it in
+    # full joint space, not only in the task's null space, so the arm stays on the planned
+    # branch instead of drifting toward the stretched-elbow singularity, along which task-space
+    # stiffness barely acts. `posture_velocity` is its rate (None: 0).
+    track_posture: bool = False
+    posture_velocity: np.ndarray | None = None
 
 
 @dc.dataclass
@@ -168,10 +175,14 @@ class OperationalSpaceController(LeafSystem):
 
         tau_bias = plant.CalcBiasTerm(ctx) - plant.CalcGravityGeneralizedForces(ctx)
         posture = self._default_posture if command.posture is None else np.asarray(command.posture, float)
-        tau_posture = M @ (g.posture_kp * (posture - q) - g.posture_kd * v)
-        J_bar = M_inv @ J_W.T @ Lambda_W
-        null_space = np.eye(len(q)) - J_W.T @ J_bar.T
-        tau = tau_task + tau_bias + null_space @ tau_posture + self._joint_limit_torque(q)
+        if command.track_posture:
+            v_posture = np.zeros_like(v) if command.posture_velocity is None else command.posture_velocity
+            tau_posture = M @ (g.posture_kp * (posture - q) + g.posture_kd * (v_posture - v))
+        else:
+            tau_posture = M @ (g.posture_kp * (posture - q) - g.posture_kd * v)
+            J_bar = M_inv @ J_W.T @ Lambda_W
+            tau_posture = (np.eye(len(q)) - J_W.T @ J_bar.T) @ tau_posture
+        tau = tau_task + tau_bias + tau_posture + self._joint_limit_torque(q)
         return np.clip(tau, -self._torque_limits, self._torque_limits)
 
     def _joint_limit_torque(self, q: np.ndarray) -> np.ndarray:
