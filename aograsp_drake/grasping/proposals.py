@@ -38,7 +38,7 @@ PART_NORMAL_RADIUS = 0.05
 class ProposalParams:
     """How `propose_grasps` turns scores into ranked grasps (the scenario's `proposals:`)."""
 
-    top_k: int = 10  # how many proposals (the planner tries them in order)
+    top_k: int = 30  # how many proposals (the planner tries them in order)
     nms_radius: float = 0.03  # m between proposals' TCP positions
     candidate_pool: int = 200  # how many of the highest-scoring points get an orientation
     min_quality: float = 0.0  # drop candidates of lower geometric quality (0 keeps all)
