@@ -106,6 +106,7 @@ def _score(diagram, context, scenario: Scenario) -> dict:
         sorted(collections.Counter(str(reason) for _, reason in plan.skipped).items())
     )
     fields["guarded_stops"] = plan.guarded_stops
+    fields["recentres"] = plan.recentres
     fields["planning_time_s"] = round(plan.planning_time_s, 3)
     fields["phase_reached"] = plan.phase.name.lower()
     return fields

@@ -12,6 +12,9 @@ Phases (as in the paper's real-robot procedure):
               `guard_force` > 0): the hand wrench that the arm's external joint torques imply
               (what a Franka's joint torque sensors give) stops the approach on first contact,
               and the gripper closes where it stopped instead of pushing the part away
+    RECENTRE  (with `recentre_step` > 0) an approach that ended short while the hand was pushed
+              back (a finger on the part): back off, shift the grasp along the closing axis away
+              from the contact (located from the hand wrench's moment), approach again
     CLOSE     close the gripper until the fingers stall (or a timeout)
     ACTUATE   for `actuation_duration` s, drive the TCP along the proposal's direction of motion,
               fixed in the gripper frame, compliant in every other direction; with
@@ -33,7 +36,7 @@ periodic unrestricted update; its outputs are pure functions of state, time and 
 
 Input ports: `grasp_proposals` (list[WorldGraspProposal]), `scores` (np.ndarray, to tell an
 empty cloud from an empty proposal list), `panda.state` (14), `gripper.state` (4),
-`panda.external_torque` (7, N m: read only by the guarded approach), `obstacle_voxels_W` ((M, 3)
+`panda.external_torque` (7, N m: read only by the guarded approach and re-centring), `obstacle_voxels_W` ((M, 3)
 voxel centres of the seen scene: read only with `cloud_obstacles`).
 Output ports: `command` (TaskSpaceCommand for the OSC), `gripper_command` (pad opening, m),
 `phase` (1), `attempt` (1: the attempt under way, from 1), `plan` (PlanState, for scoring and
@@ -66,6 +69,8 @@ _logger = logging.getLogger(__name__)
 # probe_in_plane: the pull directions tried after the planned one, across the approach axis z_G:
 # along the closing axis y_G first (the pads bear on the part), then along x_G (they may slide).
 _IN_PLANE_DIRECTIONS_G = ((0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (1.0, 0.0, 0.0), (-1.0, 0.0, 0.0))
+# N: a hand pushed back less than this along the approach has not met anything.
+_MIN_PUSHBACK_FORCE = 3.0
 
 
 class Phase(enum.IntEnum):
@@ -78,6 +83,7 @@ class Phase(enum.IntEnum):
     DONE = 6
     RETREAT = 7
     RETURN = 8
+    RECENTRE = 9
 
 
 @dc.dataclass
@@ -92,6 +98,15 @@ class PlannerParams:
     approach_time: float = 1.2
     # Guarded approach: stop once the external force at the hand exceeds this (N); 0: unguarded.
     guard_force: float = 0.0
+    # Re-centring: an approach that ends more than recentre_shortfall (m) short of the grasp
+    # while the hand is pushed back (a finger landed on the part) backs off recentre_backoff,
+    # shifts recentre_step along the closing axis away from the contact (located from the hand
+    # wrench's moment), and approaches again, at most max_recentres times; recentre_step 0: off.
+    recentre_step: float = 0.0
+    max_recentres: int = 2
+    recentre_shortfall: float = 0.008
+    recentre_backoff: float = 0.02
+    recentre_time: float = 0.5
     close_min_time: float = 0.4
     close_timeout: float = 1.5
     stall_speed: float = 0.002  # m/s of finger travel: closed on something (or nothing).
@@ -159,6 +174,9 @@ class PlanState:
     retrying: bool = False  # the attempt failed and another follows
     X_WGuardedStop: RigidTransform | None = None  # where a guarded approach stopped
     guarded_stops: int = 0
+    recentres: int = 0  # re-centrings, all attempts
+    attempt_recentres: int = 0
+    X_WRecentreStart: RigidTransform | None = None
     p_WG_actuation_start: np.ndarray | None = None
     # The pull's direction in G: the proposal's at the start, then (follow_time_constant > 0)
     # where the hand actually moves.
@@ -360,11 +378,16 @@ class GraspPlanner(LeafSystem):
             and p.guard_force > 0
             and self._contact_force(context, q) > p.guard_force
         ):
-            plan.X_WGuardedStop = self._fk(q)
-            plan.guarded_stops += 1
-            go(Phase.CLOSE)
+            if self._recentre(context, plan, q):
+                go(Phase.RECENTRE)
+            else:
+                plan.X_WGuardedStop = self._fk(q)
+                plan.guarded_stops += 1
+                go(Phase.CLOSE)
         elif plan.phase == Phase.APPROACH and elapsed >= p.approach_time:
-            go(Phase.CLOSE)
+            go(Phase.RECENTRE if self._recentre(context, plan, q) else Phase.CLOSE)
+        elif plan.phase == Phase.RECENTRE and elapsed >= p.recentre_time:
+            go(Phase.APPROACH)
         elif plan.phase == Phase.CLOSE and elapsed >= p.close_min_time:
             gripper = self._gripper_state.Eval(context)
             opening = opening_from_travel(gripper[0], gripper[1])
@@ -405,6 +428,7 @@ class GraspPlanner(LeafSystem):
             plan.attempt += 1
             plan.reason, plan.retrying = "", False
             plan.X_WG = plan.X_WPregrasp = plan.X_WGuardedStop = None
+            plan.attempt_recentres = 0
             plan.actuation_start = plan.actuation_end = -1.0
             go(Phase.PERCEIVE)
         state.get_mutable_abstract_state(self._state_index).set_value(plan)
@@ -462,16 +486,53 @@ class GraspPlanner(LeafSystem):
                 return Outcome.NOT_ACTUATED
         return None
 
-    def _contact_force(self, context, q: np.ndarray) -> float:
-        """|f| of the hand wrench that explains the arm's external joint torques, τ_ext = Jᵀ F
-        (least squares: the Panda is redundant)."""
+    def _hand_wrench_W(self, context, q: np.ndarray) -> np.ndarray:
+        """[moment about the TCP; force] (W) that explains the arm's external joint torques,
+        τ_ext = Jᵀ F (least squares: the Panda is redundant)."""
         tau_external = self._external_torque.Eval(context)
         self._plant.SetPositions(self._context, q)
         J = self._plant.CalcJacobianSpatialVelocity(
             self._context, JacobianWrtVariable.kV, self._tcp, np.zeros(3), self._world, self._world
         )
-        F_W = np.linalg.lstsq(J.T, tau_external, rcond=None)[0]
-        return float(np.linalg.norm(F_W[3:]))
+        return np.linalg.lstsq(J.T, tau_external, rcond=None)[0]
+
+    def _contact_force(self, context, q: np.ndarray) -> float:
+        """|f| of the hand wrench implied by the arm's external joint torques."""
+        return float(np.linalg.norm(self._hand_wrench_W(context, q)[3:]))
+
+    def _recentre(self, context, plan: PlanState, q: np.ndarray) -> bool:
+        """Whether the approach ended short, pushed back by a contact off the closing axis' centre;
+        if so, moves the grasp (and its postures) `recentre_step` along y_G away from the
+        contact, and sets where the back-off starts."""
+        p = self._params
+        if p.recentre_step <= 0 or plan.attempt_recentres >= p.max_recentres:
+            return False
+        X_WHand = self._fk(q)
+        shortfall = float((X_WHand.inverse() @ plan.X_WG).translation()[2])
+        if shortfall < p.recentre_shortfall:
+            return False
+        R_GW = plan.X_WG.rotation().inverse()
+        wrench_W = self._hand_wrench_W(context, q)
+        m_G, f_G = R_GW @ wrench_W[:3], R_GW @ wrench_W[3:]
+        if f_G[2] > -_MIN_PUSHBACK_FORCE:  # not pushed back along the approach: no contact
+            return False
+        y_contact = m_G[0] / f_G[2]  # m = r × f with f ≈ f_z z_G: m_x = r_y f_z
+        shift_G = np.array([0.0, -np.sign(y_contact) * p.recentre_step, 0.0])
+        X_WShifted = plan.X_WG @ RigidTransform(shift_G)
+        # Seeded from the planned postures: the measured one may press a joint limit.
+        q_grasp = self.solve_ik(X_WShifted, plan.q_grasp)
+        if q_grasp is None:
+            return False
+        back_G = np.array([0.0, 0.0, -(shortfall + p.recentre_backoff)])
+        X_WBack = X_WShifted @ RigidTransform(back_G)
+        q_back = self.solve_ik(X_WBack, q_grasp)
+        plan.recentres += 1
+        plan.attempt_recentres += 1
+        plan.X_WRecentreStart = X_WHand
+        plan.X_WG, plan.X_WPregrasp = X_WShifted, X_WBack
+        plan.q_pregrasp = np.array(q) if q_back is None else q_back
+        plan.q_grasp = q_grasp
+        return True
 
     def _already_tried(self, plan: PlanState, proposal) -> bool:
         p_W = np.asarray(proposal.X_WG.translation())
@@ -572,6 +633,13 @@ class GraspPlanner(LeafSystem):
                 track_posture=p.track_posture,
                 posture_velocity=ds / p.approach_time * (plan.q_grasp - plan.q_pregrasp),
             )
+        elif plan.phase == Phase.RECENTRE and plan.X_WRecentreStart is not None:
+            # Back off and shift across in one straight move to the new approach's start.
+            s, ds = min_jerk(elapsed / p.recentre_time)
+            p_start, p_end = plan.X_WRecentreStart.translation(), plan.X_WPregrasp.translation()
+            X_WD = RigidTransform(plan.X_WG.rotation(), p_start + s * (p_end - p_start))
+            V_WD = np.concatenate([np.zeros(3), ds / p.recentre_time * (p_end - p_start)])
+            command = TaskSpaceCommand(X_WD=X_WD, V_WD=V_WD, posture=plan.q_pregrasp)
         elif plan.phase in (Phase.CLOSE,) and plan.X_WG is not None:
             # After a guarded stop the grasp posture is ahead of the hand: null space only.
             stopped = plan.X_WGuardedStop is not None

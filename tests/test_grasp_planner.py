@@ -8,6 +8,7 @@ from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.analysis import Simulator
 
 from aograsp_drake.plant_assembly import MakeArmControllerPlant
+from aograsp_drake.robot_models import PANDA_HOME_POSITIONS
 from aograsp_drake.scenario import Scenario
 from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase, PlannerParams, PlanState, min_jerk
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
@@ -125,3 +126,48 @@ def test_the_pull_turns_toward_where_the_hand_actually_moves(follow_time_constan
     Simulator(planner, context).AdvanceTo(0.5)
     V_WD = planner.GetOutputPort("command").Eval(context).V_WD[3:]
     assert np.allclose(V_WD / np.linalg.norm(V_WD), X_WG.rotation() @ planned_G)
+
+
+@pytest.mark.parametrize("contact_side", [+1.0, -1.0])
+def test_an_approach_stopped_short_by_a_finger_recentres_away_from_it(planner, contact_side):
+    """The arm stands 2 cm short of the grasp, pushed back 20 N at 5 cm along ±y_G (a finger on
+    the part), as its external joint torques tell: with recentre_step the planner backs off and
+    moves the grasp 1 cm along y_G away from that finger; without it, it closes there."""
+    arm, scenario = planner
+    X_WReady = arm._fk(np.asarray(PANDA_HOME_POSITIONS))  # in front of the robot, pointing down
+    proposal = _proposal(X_WReady.translation(), X_WReady.rotation())
+    X_WShort = proposal.X_WG @ RigidTransform([0.0, 0.0, -0.02])
+    q_grasp = arm.plan_grasp(proposal, np.asarray(scenario.robot.initial_positions))[3]
+    q_short = arm.solve_ik(X_WShort, q_grasp)
+    plant, plant_context = arm._plant, arm._plant.CreateDefaultContext()
+    plant.SetPositions(plant_context, q_short)
+    J = plant.CalcJacobianSpatialVelocity(
+        plant_context, JacobianWrtVariable.kV, arm._tcp, np.zeros(3), arm._world, arm._world
+    )
+    R_WG = arm._fk(q_short).rotation()
+    f_G = np.array([0.0, 0.0, -20.0])
+    m_G = np.cross([0.0, contact_side * 0.05, 0.0], f_G)
+    tau_external = J.T @ np.concatenate([R_WG @ m_G, R_WG @ f_G])
+    for step, expected_phase in ((0.01, Phase.RECENTRE), (0.0, Phase.CLOSE)):
+        recentring = GraspPlanner(
+            plant, np.asarray(scenario.robot.initial_positions), PlannerParams(recentre_step=step)
+        )
+        context = recentring.CreateDefaultContext()
+        recentring.GetInputPort("grasp_proposals").FixValue(context, AbstractValue.Make([proposal]))
+        recentring.GetInputPort("scores").FixValue(context, AbstractValue.Make(np.ones(10)))
+        recentring.GetInputPort("panda.state").FixValue(context, np.concatenate([q_short, np.zeros(7)]))
+        recentring.GetInputPort("gripper.state").FixValue(context, np.zeros(4))
+        recentring.GetInputPort("panda.external_torque").FixValue(context, tau_external)
+        simulator = Simulator(recentring, context)
+        simulator.AdvanceTo(0.1)
+        plan = recentring.GetOutputPort("plan").Eval(context)
+        approach_end = plan.phase_start + plan.move_time + recentring.params().approach_time
+        simulator.AdvanceTo(approach_end + 0.05)
+        plan = recentring.GetOutputPort("plan").Eval(context)
+        assert plan.phase == expected_phase
+        shift_G = (proposal.X_WG.inverse() @ plan.X_WG).translation()
+        if step > 0:
+            assert plan.recentres == 1
+            assert np.allclose(shift_G, [0.0, -contact_side * step, 0.0], atol=1e-9)
+        else:
+            assert np.allclose(shift_G, 0.0) and plan.recentres == 0

@@ -165,6 +165,7 @@ def run_realworld_job(job: dict, meshcat=None) -> list[dict]:
         "attempt",
         "attempts",
         "guarded_stops",
+        "recentres",
         "planning_time_s",
     )
     return [dict(record, **{k: summary[k] for k in keep if k in summary})]
