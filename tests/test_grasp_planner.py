@@ -33,16 +33,23 @@ def _proposal(p_WG, R_WG: RotationMatrix) -> WorldGraspProposal:
     )
 
 
-def _run_perception(planner_and_scenario, proposals, scores):
-    planner, scenario = planner_and_scenario
+def _fixed_inputs(planner: GraspPlanner, proposals, scores, q: np.ndarray, external_torque=None):
+    """A context of the planner alone: these proposals and scores, the arm still at q (and
+    pushed with `external_torque`), the gripper open."""
     context = planner.CreateDefaultContext()
     planner.GetInputPort("grasp_proposals").FixValue(context, AbstractValue.Make(proposals))
     planner.GetInputPort("scores").FixValue(context, AbstractValue.Make(np.asarray(scores, float)))
-    q0 = np.asarray(scenario.robot.initial_positions)
-    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([q0, np.zeros(7)]))
+    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([q, np.zeros(7)]))
     planner.GetInputPort("gripper.state").FixValue(context, np.zeros(4))
-    simulator = Simulator(planner, context)
-    simulator.AdvanceTo(0.1)
+    if external_torque is not None:
+        planner.GetInputPort("panda.external_torque").FixValue(context, external_torque)
+    return context
+
+
+def _run_perception(planner_and_scenario, proposals, scores):
+    planner, scenario = planner_and_scenario
+    context = _fixed_inputs(planner, proposals, scores, np.asarray(scenario.robot.initial_positions))
+    Simulator(planner, context).AdvanceTo(0.1)
     return planner.GetOutputPort("plan").Eval(context)
 
 
@@ -152,12 +159,7 @@ def test_an_approach_stopped_short_by_a_finger_recentres_away_from_it(planner, c
         recentring = GraspPlanner(
             plant, np.asarray(scenario.robot.initial_positions), PlannerParams(recentre_step=step)
         )
-        context = recentring.CreateDefaultContext()
-        recentring.GetInputPort("grasp_proposals").FixValue(context, AbstractValue.Make([proposal]))
-        recentring.GetInputPort("scores").FixValue(context, AbstractValue.Make(np.ones(10)))
-        recentring.GetInputPort("panda.state").FixValue(context, np.concatenate([q_short, np.zeros(7)]))
-        recentring.GetInputPort("gripper.state").FixValue(context, np.zeros(4))
-        recentring.GetInputPort("panda.external_torque").FixValue(context, tau_external)
+        context = _fixed_inputs(recentring, [proposal], np.ones(10), q_short, tau_external)
         simulator = Simulator(recentring, context)
         simulator.AdvanceTo(0.1)
         plan = recentring.GetOutputPort("plan").Eval(context)
