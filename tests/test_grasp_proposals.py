@@ -250,3 +250,33 @@ def test_registry(monkeypatch):
     with pytest.raises(ValueError):
         register_point_scorer("constant", ConstantScorer)
     register_point_scorer("constant", ConstantScorer, overwrite=True)
+
+
+def _open_door_seen_from_inside(rng, n_body=1500, n_door=800):
+    """A cabinet front (plane z = 1 m in C, facing the camera) and a door swung 90° out on its
+    right, seen from its inner side: the door's camera-facing normal (-x) points back at the
+    cabinet, while the door opens toward +x."""
+    body = np.column_stack(
+        [rng.uniform(-0.2, 0.2, n_body), rng.uniform(-0.2, 0.2, n_body), np.full(n_body, 1.0)]
+    )
+    door = np.column_stack(
+        [np.full(n_door, 0.25), rng.uniform(-0.2, 0.2, n_door), rng.uniform(0.6, 1.0, n_door)]
+    )
+    points_C = np.vstack([body, door])
+    normals_C = np.vstack([np.tile([0.0, 0.0, -1.0], (n_body, 1)), np.tile([-1.0, 0.0, 0.0], (n_door, 1))])
+    free_edge_C = np.array([0.25, 0.0, 0.62])
+    return points_C, normals_C, free_edge_C
+
+
+def test_a_direction_of_motion_toward_the_rest_of_the_object_is_flipped():
+    points_C, normals_C, free_edge_C = _open_door_seen_from_inside(np.random.default_rng(3))
+    scores = np.exp(-np.sum((points_C - free_edge_C) ** 2, axis=1) / 0.03**2)
+    flipped = propose_grasps(points_C, normals_C, scores, top_k=3)
+    as_seen = propose_grasps(points_C, normals_C, scores, top_k=3, away_from_object_cos=1.0)
+    assert len(flipped) == len(as_seen) == 3
+    for away, seen in zip(flipped, as_seen):
+        assert away.point_index == seen.point_index
+        motion_C = away.X_CG[:3, :3] @ away.direction_of_motion_G
+        seen_C = seen.X_CG[:3, :3] @ seen.direction_of_motion_G
+        assert seen_C[0] < -0.9  # the inner face's normal: back toward the cabinet
+        assert motion_C[0] > 0.9  # away from it, the way the door opens

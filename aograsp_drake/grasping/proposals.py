@@ -44,6 +44,12 @@ class ProposalParams:
     min_quality: float = 0.0  # drop candidates of lower geometric quality (0 keeps all)
     ranking: str = RANKING  # "score_x_quality" or "score"
     part_normal_radius: float = PART_NORMAL_RADIUS  # m, see propose_grasps
+    # Flip a direction of motion that points toward the centroid of the object's cloud (the
+    # cosine between them above this; >= 1: never): a part opens away from the rest of the
+    # object, and the camera-facing normal of an open door's or lid's inner face points back at
+    # the body, so pulling along it shuts the part. A centroid almost across the pull says
+    # little (a box flap opened past vertical opens slightly toward the box's centre).
+    away_from_object_cos: float = 0.25
 
     def as_kwargs(self) -> dict:
         return asdict(self)
@@ -141,6 +147,7 @@ def propose_grasps(
     min_quality: float = ProposalParams.min_quality,
     ranking: str = ProposalParams.ranking,
     part_normal_radius: float = ProposalParams.part_normal_radius,
+    away_from_object_cos: float = ProposalParams.away_from_object_cos,
 ) -> list[GraspProposal]:
     """Up to top_k grasp proposals, best first (`ranking`: highest score x quality, then score;
     or "score": highest score, then quality).
@@ -152,6 +159,8 @@ def propose_grasps(
     authors keep every matched grasp).
     part_normal_radius: the direction of motion is the mean outward normal of the points within
     this radius of the grasp point (m; 0: the grasp point's own normal).
+    away_from_object_cos: flip the direction of motion where its cosine to the direction from
+    the TCP to the cloud's centroid exceeds this (>= 1: never).
     An empty cloud (or top_k <= 0) gives an empty list.
     """
     if ranking not in RANKINGS:
@@ -183,6 +192,11 @@ def propose_grasps(
 
     # Direction of motion: the outward normal n_C of the part's surface, expressed in G (R_GC n_C).
     direction_C = part_surface_normals(points_C, normals_C, pool[kept], part_normal_radius)
+    if away_from_object_cos < 1.0 and len(kept):
+        to_centroid_C = points_C[usable].mean(axis=0) - orientations.p_CG[kept]
+        to_centroid_C /= np.maximum(np.linalg.norm(to_centroid_C, axis=1, keepdims=True), 1e-12)
+        toward = np.einsum("ki,ki->k", direction_C, to_centroid_C) > away_from_object_cos
+        direction_C = np.where(toward[:, None], -direction_C, direction_C)
     direction_G = np.einsum("kji,kj->ki", orientations.R_CG[kept], direction_C)
     proposals = []
     for row, i in enumerate(kept):
