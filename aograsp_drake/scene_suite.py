@@ -187,9 +187,16 @@ def write_realworld_suite(out_dir: Path, seed: int = 0) -> list[Path]:
     return write_suite(out_dir, realworld_scene_specs(seed), "realworld")
 
 
-def write_procedural_suite(out_dir: Path, seed: int = 0, split: str = "val") -> list[Path]:
+def write_procedural_suite(
+    out_dir: Path,
+    seed: int = 0,
+    split: str = "val",
+    scenes_per_cell: int = PROCEDURAL_SCENES_PER_CELL,
+    instances_per_category: int = PROCEDURAL_INSTANCES_PER_CATEGORY,
+) -> list[Path]:
     """Writes the procedural development suite's scene YAMLs and its `suite.csv`."""
-    return write_suite(out_dir, procedural_scene_specs(seed, split), "procedural")
+    specs = procedural_scene_specs(seed, split, scenes_per_cell, instances_per_category)
+    return write_suite(out_dir, specs, "procedural")
 
 
 def write_suite(out_dir: Path, specs: list[SceneSpec], suite: str) -> list[Path]:

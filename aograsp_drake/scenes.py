@@ -259,6 +259,12 @@ def make_parser() -> argparse.ArgumentParser:
     suite.add_argument("--out", help="default: scenarios/realworld, scenarios/procedural_<split>")
     suite.add_argument("--seed", type=int, default=0)
     suite.add_argument("--split", default="val", choices=["val", "test"], help="procedural: whose instances")
+    suite.add_argument(
+        "--scenes-per-cell", type=int, default=None, help="procedural: scenes per cell (default 4)"
+    )
+    suite.add_argument(
+        "--instances", type=int, default=None, help="procedural: instances per category (default 2)"
+    )
     suite.set_defaults(func=cmd_make_suite)
     return parser
 
@@ -271,7 +277,15 @@ def cmd_make_suite(args) -> int:
         paths = write_realworld_suite(Path(out), seed=args.seed)
     else:
         out = args.out or f"scenarios/procedural_{args.split}"
-        paths = write_procedural_suite(Path(out), seed=args.seed, split=args.split)
+        sizes = {
+            key: value
+            for key, value in (
+                ("scenes_per_cell", args.scenes_per_cell),
+                ("instances_per_category", args.instances),
+            )
+            if value is not None
+        }
+        paths = write_procedural_suite(Path(out), seed=args.seed, split=args.split, **sizes)
     print(f"wrote {len(paths)} scenes and suite.csv to {out}")
     return 0
 

@@ -25,6 +25,9 @@ SUITE_DIR = REPO_ROOT / "scenarios" / "realworld"
 SCENES = sorted(SUITE_DIR.glob("*.yaml"))
 DEV_DIR = REPO_ROOT / "scenarios" / "procedural_val"
 DEV_SCENES = sorted(DEV_DIR.glob("*.yaml"))
+# The wider validation suite: the same generator, more instances and scenes per cell.
+WIDE_DEV_SCENES = sorted((REPO_ROOT / "scenarios" / "procedural_val_wide").glob("*.yaml"))
+WIDE_DEV_SIZES = dict(seed=7, scenes_per_cell=8, instances_per_category=4)
 
 
 def test_suite_has_the_papers_proportions():
@@ -38,13 +41,18 @@ def test_suite_has_the_papers_proportions():
 
 
 @pytest.mark.parametrize(
-    "write_suite, scenes",
-    [(write_realworld_suite, SCENES), (write_procedural_suite, DEV_SCENES)],
-    ids=["realworld", "procedural_val"],
+    "write_suite, scenes, sizes",
+    [
+        (write_realworld_suite, SCENES, dict(seed=0)),
+        (write_procedural_suite, DEV_SCENES, dict(seed=0)),
+        (write_procedural_suite, WIDE_DEV_SCENES, WIDE_DEV_SIZES),
+    ],
+    ids=["realworld", "procedural_val", "procedural_val_wide"],
 )
-def test_committed_suite_is_what_the_generator_writes(tmp_path, write_suite, scenes):
+def test_committed_suite_is_what_the_generator_writes(tmp_path, write_suite, scenes, sizes):
     assert scenes
-    write_suite(tmp_path, seed=0)
+    write_suite(tmp_path, **sizes)
+    assert len(list(tmp_path.glob("*.yaml"))) == len(scenes)
     for path in scenes:
         assert (tmp_path / path.name).read_text() == path.read_text(), (
             f"{path.name} is stale: rerun make-suite"

@@ -1,0 +1,16 @@
+# Procedural development suite scene closed_box_3: closed state, cell category=Box.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 650757181
+object:
+  name: Box:100003
+  pose:
+    translation: [0, 0, 0.35]
+robot:
+  base_pose:
+    translation: [0.8379, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.06713, -0.53412, 0.78102]
+      rotation: !Rpy { deg: [-102.549, 0, 63.4111] }

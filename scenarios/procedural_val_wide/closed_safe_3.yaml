@@ -1,0 +1,16 @@
+# Procedural development suite scene closed_safe_3: closed state, cell category=Safe.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 691840439
+object:
+  name: Safe:100003
+  pose:
+    translation: [0, 0, 0.35]
+robot:
+  base_pose:
+    translation: [0.9897, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.0294, 0.58638, 0.79315]
+      rotation: !Rpy { deg: [-100.252, 0, 120.159] }

@@ -1,0 +1,16 @@
+# Procedural development suite scene closed_safe_5: closed state, cell category=Safe.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 1412530412
+object:
+  name: Safe:100001
+  pose:
+    translation: [0, 0, 0.35]
+robot:
+  base_pose:
+    translation: [0.9023, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.38803, -0.20757, 0.96331]
+      rotation: !Rpy { deg: [-105.237, 0, 81.3864] }

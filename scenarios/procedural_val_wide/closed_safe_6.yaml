@@ -1,0 +1,16 @@
+# Procedural development suite scene closed_safe_6: closed state, cell category=Safe.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 1855040774
+object:
+  name: Safe:100002
+  pose:
+    translation: [0, 0, 0.35]
+robot:
+  base_pose:
+    translation: [0.9463, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.2396, -0.41363, 0.90678]
+      rotation: !Rpy { deg: [-105.903, 0, 71.3053] }

@@ -1,0 +1,16 @@
+# Procedural development suite scene closed_trashcan_5: closed state, cell category=TrashCan.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 743161281
+object:
+  name: TrashCan:100001
+  pose:
+    translation: [0, 0, 0.35]
+robot:
+  base_pose:
+    translation: [0.9332, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [0.68069, 0.90851, 0.82722]
+      rotation: !Rpy { deg: [-105.733, 0, 143.775] }

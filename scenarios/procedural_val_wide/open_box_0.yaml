@@ -1,0 +1,19 @@
+# Procedural development suite scene open_box_0: open state, cell category=Box.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 916222832
+object:
+  name: Box:100000
+  pose:
+    translation: [0, 0, 0.35]
+  joint_positions:
+    flap_0_hinge: 0
+    flap_1_hinge: 1.30616
+robot:
+  base_pose:
+    translation: [0.9223, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [0.75571, 0.92673, 0.84226]
+      rotation: !Rpy { deg: [-100.687, 0, 140.731] }

@@ -1,0 +1,18 @@
+# Procedural development suite scene open_box_2: open state, cell category=Box.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 108886129
+object:
+  name: Box:100002
+  pose:
+    translation: [0, 0, 0.35]
+  joint_positions:
+    lid_0_hinge: 1.81792
+robot:
+  base_pose:
+    translation: [0.9542, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.07233, 0.96515, 1.04618]
+      rotation: !Rpy { deg: [-101.124, 0, 130.82] }

@@ -1,0 +1,21 @@
+# Procedural development suite scene open_box_3: open state, cell category=Box.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 6895276
+object:
+  name: Box:100003
+  pose:
+    translation: [0, 0, 0.35]
+  joint_positions:
+    flap_0_hinge: 2.75823
+    flap_1_hinge: 0
+    flap_2_hinge: 0
+    flap_3_hinge: 1.91948
+robot:
+  base_pose:
+    translation: [0.8379, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [0.9606, -0.78296, 0.798]
+      rotation: !Rpy { deg: [-100.619, 0, 52.0667] }

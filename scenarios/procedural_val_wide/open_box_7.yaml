@@ -1,0 +1,21 @@
+# Procedural development suite scene open_box_7: open state, cell category=Box.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 1413100250
+object:
+  name: Box:100003
+  pose:
+    translation: [0, 0, 0.35]
+  joint_positions:
+    flap_0_hinge: 0
+    flap_1_hinge: 2.75494
+    flap_2_hinge: 0
+    flap_3_hinge: 0.416182
+robot:
+  base_pose:
+    translation: [0.8379, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [0.97158, -0.28661, 0.78328]
+      rotation: !Rpy { deg: [-103.18, 0, 70.6392] }

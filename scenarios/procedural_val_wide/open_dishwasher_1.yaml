@@ -1,0 +1,18 @@
+# Procedural development suite scene open_dishwasher_1: open state, cell category=Dishwasher.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 277321617
+object:
+  name: Dishwasher:100001
+  pose:
+    translation: [0, 0, 0]
+  joint_positions:
+    door_0_hinge: 1.3798
+robot:
+  base_pose:
+    translation: [1.3686, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [2.10583, -1.26854, 1.02782]
+      rotation: !Rpy { deg: [-105.736, 0, 53.6739] }

@@ -1,0 +1,18 @@
+# Procedural development suite scene open_microwave_2: open state, cell category=Microwave.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 389411290
+object:
+  name: Microwave:100002
+  pose:
+    translation: [0, 0, 0.35]
+  joint_positions:
+    door_0_hinge: 1.68473
+robot:
+  base_pose:
+    translation: [0.9281, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.32093, 0.2542, 0.75439]
+      rotation: !Rpy { deg: [-101.871, 0, 104.391] }

@@ -1,0 +1,18 @@
+# Procedural development suite scene open_trashcan_0: open state, cell category=TrashCan.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 1598705291
+object:
+  name: TrashCan:100000
+  pose:
+    translation: [0, 0, 0.253]
+  joint_positions:
+    lid_0_hinge: 1.38547
+robot:
+  base_pose:
+    translation: [0.9197, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.03232, 1.26286, 1.10822]
+      rotation: !Rpy { deg: [-102.466, 0, 139.959] }

@@ -1,0 +1,18 @@
+# Procedural development suite scene open_trashcan_6: open state, cell category=TrashCan.
+# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+random_seed: 2113651458
+object:
+  name: TrashCan:100002
+  pose:
+    translation: [0, 0, 0.173]
+  joint_positions:
+    lid_0_hinge: 1.58564
+robot:
+  base_pose:
+    translation: [0.9646, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [0.98105, -1.37903, 1.09509]
+      rotation: !Rpy { deg: [-103.153, 0, 34.8635] }
