@@ -18,6 +18,10 @@ from aograsp_drake.plant_assembly import (
 )
 from aograsp_drake.scenario import Scenario
 
+# rad: the largest joint step between a segment's checked samples; at the Panda's reach (about
+# 1 m from the shoulder) a 0.02 rad step moves the hand 2 cm, less than its collision radii.
+EDGE_STEP = 0.02
+
 
 def planning_contents(scenario: Scenario, object_files: ObjectFiles | None) -> PlantContents:
     """The robot and the static scene it knows: the floor and the object's support, not the
@@ -47,6 +51,9 @@ class EnvironmentCollisionChecker:
         self._plant.SetPositions(self._plant_context, self._panda, np.asarray(q, float))
         return self._scene_graph.get_query_output_port().Eval(self._sg_context).HasCollisions()
 
-    def path_in_collision(self, q_from: np.ndarray, q_to: np.ndarray, samples: int = 5) -> bool:
-        """Collision anywhere on the straight joint-space segment (sampled, ends included)."""
+    def path_in_collision(self, q_from: np.ndarray, q_to: np.ndarray, max_step: float = EDGE_STEP) -> bool:
+        """Collision anywhere on the straight joint-space segment, sampled so that no joint moves
+        more than `max_step` (rad) between samples (ends included)."""
+        q_from, q_to = np.asarray(q_from, float), np.asarray(q_to, float)
+        samples = max(2, int(np.ceil(np.max(np.abs(q_to - q_from)) / max_step)) + 1)
         return any(self.in_collision(q_from + s * (q_to - q_from)) for s in np.linspace(0.0, 1.0, samples))

@@ -333,7 +333,7 @@ class GraspPlanner(LeafSystem):
                     )
                     continue
             elif checker is not None and (
-                checker.in_collision(q_pregrasp) or checker.path_in_collision(q_pregrasp, q_grasp)
+                checker.path_in_collision(q_now, q_pregrasp) or checker.path_in_collision(q_pregrasp, q_grasp)
             ):
                 reason = SkipReason.COLLISION
                 continue

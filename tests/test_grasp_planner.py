@@ -67,6 +67,35 @@ def test_unreachable_proposal_is_skipped_and_next_feasible_taken(planner):
     assert np.linalg.norm(X_WG.translation() - reachable.X_WG.translation()) < 0.002
 
 
+class _SegmentChecker:
+    """A known scene in which every move from home to a pre-grasp turned left (base joint > 0)
+    collides, and nothing else does."""
+
+    def __init__(self, home):
+        self.home = np.asarray(home, float)
+
+    def in_collision(self, q) -> bool:
+        return False
+
+    def path_in_collision(self, q_from, q_to) -> bool:
+        return bool(np.allclose(q_from, self.home) and q_to[0] > 0.0)
+
+
+def test_a_proposal_whose_move_to_the_pregrasp_collides_is_skipped():
+    scenario = Scenario()
+    home = np.asarray(scenario.robot.initial_positions)
+    planner = GraspPlanner(
+        MakeArmControllerPlant(scenario.robot.base_pose), home, collision_checker=_SegmentChecker(home)
+    )
+    R = RotationMatrix.MakeYRotation(-np.pi / 2)
+    left = _proposal([0.3, 0.25, 0.55], R)  # the base turns toward +y to reach it
+    right = _proposal([0.3, -0.25, 0.55], R)
+    plan = _run_perception((planner, scenario), [left, right], scores=np.ones(100))
+    assert plan.proposal_index == 1
+    assert plan.skipped == [(0, "collision")]
+    assert plan.q_pregrasp[0] < 0.0
+
+
 def test_empty_proposal_list_ends_in_no_feasible_grasp(planner):
     plan = _run_perception(planner, [], scores=np.ones(100))
     assert plan.phase == Phase.DONE

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from aograsp_drake.collision_check import EnvironmentCollisionChecker
+from aograsp_drake.collision_check import EDGE_STEP, EnvironmentCollisionChecker
 from aograsp_drake.perception.occupancy import merge_voxels
 from aograsp_drake.planning_world import PlanningWorld
 from aograsp_drake.robot_models import PANDA_TUCKED_POSITIONS
@@ -130,3 +130,20 @@ def test_fingers_touch_only_voxels_near_the_given_grasp_point(scene):
     assert world.config_free(Q_REACH)
     world.set_obstacle_voxels(pad_W[None], VOXEL, p_WGrasp=pad_W + [0.0, 0.0, 0.2])
     assert not world.config_free(Q_REACH)
+
+
+def test_environment_checker_samples_a_segment_densely(monkeypatch):
+    """Five samples of a long joint move skipped whatever lay between them (an arm swinging
+    through the support); every joint must move at most EDGE_STEP between checked samples."""
+    scenario = Scenario()
+    checker = EnvironmentCollisionChecker(scenario, resolve_scenario_object(scenario))
+    checked = []
+    monkeypatch.setattr(checker, "in_collision", lambda q: checked.append(np.array(q)) or False)
+    q_from = np.zeros(7)
+    q_to = np.array([1.5, -0.5, 0.3, -2.0, 0.2, 1.0, -0.4])
+    assert not checker.path_in_collision(q_from, q_to)
+    checked = np.array(checked)
+    np.testing.assert_allclose(checked[0], q_from)
+    np.testing.assert_allclose(checked[-1], q_to)
+    assert np.abs(np.diff(checked, axis=0)).max() <= EDGE_STEP + 1e-12
+    assert len(checked) >= 2.0 / EDGE_STEP
