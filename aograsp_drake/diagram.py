@@ -6,6 +6,8 @@ Without an object, or when asked to (`hold_still`), the arm just holds its postu
 smoke test).
 """
 
+import dataclasses as dc
+
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.geometry import Meshcat
@@ -187,7 +189,11 @@ def MakeEpisodeDiagram(
     home = np.asarray(scenario.robot.initial_positions, float)
     # One collision world: the seen scene's (which holds the floor and support too), or theirs.
     planning_world = collision_checker = None
-    if scenario.planner.cloud_obstacles:
+    planner_params = scenario.planner
+    if planner_params.cloud_obstacles and not scenario.cameras:
+        # Fixed proposals and no camera: nothing seen, so the floor and the support are the scene.
+        planner_params = dc.replace(planner_params, cloud_obstacles=False)
+    if planner_params.cloud_obstacles:
         from aograsp_drake.planning_world import PlanningWorld
 
         planning_world = PlanningWorld(scenario, object_files)
@@ -197,7 +203,7 @@ def MakeEpisodeDiagram(
         GraspPlanner(
             controller_plant,
             home,
-            scenario.planner,
+            planner_params,
             collision_checker=collision_checker,
             planning_world=planning_world,
         )

@@ -1,5 +1,6 @@
 """Collision-aware planning's cost: planning time per attempt and the episode's real-time factor,
-with the perceived scene as obstacles (`planner.cloud_obstacles`) against without, in one run.
+with the perceived scene as obstacles (`planner.cloud_obstacles`, the default) against without
+(`planner.cloud_obstacles=false`), in one run.
 
     python benchmarks/planning_speed.py [--scenario scenarios/default.yaml] [--json out.json]
 
@@ -22,7 +23,7 @@ if __name__ == "__main__":
     args = parser.parse_args()
     results = {}
     for label, overrides in (
-        ("floor_and_support", []),
+        ("floor_and_support", ["planner.cloud_obstacles=false"]),
         ("cloud_obstacles", ["planner.cloud_obstacles=true"]),
     ):
         scenario = load_scenario(args.scenario, [f"policy.name={args.policy}", *overrides])

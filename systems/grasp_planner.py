@@ -138,7 +138,7 @@ class PlannerParams:
     retry_min_distance: float = 0.03
     # Plan around the perceived scene (the depth image's voxels) instead of the floor and support
     # alone; the path search's time limit (s) and speed (a fraction of the Panda's limits).
-    cloud_obstacles: bool = False
+    cloud_obstacles: bool = True
     voxel_size: float = 0.015
     occupied_depth: float = 0.05
     planning_timeout: float = 1.0

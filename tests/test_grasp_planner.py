@@ -13,12 +13,15 @@ from aograsp_drake.scenario import Scenario
 from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase, PlannerParams, PlanState, min_jerk
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
 
+# The planner alone knows no scene: these tests give it no perceived obstacles to plan around.
+ALONE = PlannerParams(cloud_obstacles=False)
+
 
 @pytest.fixture(scope="module")
 def planner():
     scenario = Scenario()
     return GraspPlanner(
-        MakeArmControllerPlant(scenario.robot.base_pose), np.asarray(scenario.robot.initial_positions)
+        MakeArmControllerPlant(scenario.robot.base_pose), np.asarray(scenario.robot.initial_positions), ALONE
     ), scenario
 
 
@@ -85,7 +88,7 @@ def test_a_proposal_whose_move_to_the_pregrasp_collides_is_skipped():
     scenario = Scenario()
     home = np.asarray(scenario.robot.initial_positions)
     planner = GraspPlanner(
-        MakeArmControllerPlant(scenario.robot.base_pose), home, collision_checker=_SegmentChecker(home)
+        MakeArmControllerPlant(scenario.robot.base_pose), home, ALONE, collision_checker=_SegmentChecker(home)
     )
     R = RotationMatrix.MakeYRotation(-np.pi / 2)
     left = _proposal([0.3, 0.25, 0.55], R)  # the base turns toward +y to reach it
@@ -120,7 +123,9 @@ def test_the_pull_turns_toward_where_the_hand_actually_moves(follow_time_constan
     scenario = Scenario()
     q0 = np.asarray(scenario.robot.initial_positions)
     plant = MakeArmControllerPlant(scenario.robot.base_pose)
-    planner = GraspPlanner(plant, q0, PlannerParams(follow_time_constant=follow_time_constant))
+    planner = GraspPlanner(
+        plant, q0, PlannerParams(follow_time_constant=follow_time_constant, cloud_obstacles=False)
+    )
     context = planner.CreateDefaultContext()
     # The hand moves (measured joint velocities only) along some direction other than the planned pull.
     qdot = np.array([0.3, 0.0, 0.0, 0.2, 0.0, 0.0, 0.0])
@@ -186,7 +191,9 @@ def test_an_approach_stopped_short_by_a_finger_recentres_away_from_it(planner, c
     tau_external = J.T @ np.concatenate([R_WG @ m_G, R_WG @ f_G])
     for step, expected_phase in ((0.01, Phase.RECENTRE), (0.0, Phase.CLOSE)):
         recentring = GraspPlanner(
-            plant, np.asarray(scenario.robot.initial_positions), PlannerParams(recentre_step=step)
+            plant,
+            np.asarray(scenario.robot.initial_positions),
+            PlannerParams(recentre_step=step, cloud_obstacles=False),
         )
         context = _fixed_inputs(recentring, [proposal], np.ones(10), q_short, tau_external)
         simulator = Simulator(recentring, context)

@@ -37,6 +37,9 @@ def _scenario(tmp_path, guard_force: float) -> Scenario:
     }
     scenario = own_object_scenario(tmp_path, "plate", PLATE_SDF, metadata)
     scenario.planner.guard_force = guard_force
+    # Blind to the plate (planning around what the camera sees would keep the hand off it): the
+    # guard alone must stop the approach.
+    scenario.planner.cloud_obstacles = False
     return scenario
 
 
