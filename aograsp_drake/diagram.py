@@ -126,8 +126,6 @@ def _AddObstacleVoxelizer(builder: DiagramBuilder, scenario: Scenario, station, 
     """Depth image -> voxels of everything the camera sees but the robot -> the planner."""
     from aograsp_drake.systems.obstacle_voxelizer import ObstacleVoxelizer
 
-    if not scenario.cameras:
-        raise ScenarioError("planner.cloud_obstacles: needs a camera")
     plant = station.GetSubsystemByName("plant")
     camera_name = next(iter(scenario.cameras))
     voxelizer = builder.AddSystem(

@@ -44,6 +44,7 @@ from aograsp_drake.objects.viewpoints import (
     posed_bbox,
     viewing_direction,
 )
+from aograsp_drake.scene_suite import PROCEDURAL_INSTANCES_PER_CATEGORY, PROCEDURAL_SCENES_PER_CELL
 
 RENDERER = "vtk"
 FLOOR_RGBA = np.array([0.82, 0.82, 0.8, 1.0])
@@ -260,10 +261,16 @@ def make_parser() -> argparse.ArgumentParser:
     suite.add_argument("--seed", type=int, default=0)
     suite.add_argument("--split", default="val", choices=["val", "test"], help="procedural: whose instances")
     suite.add_argument(
-        "--scenes-per-cell", type=int, default=None, help="procedural: scenes per cell (default 4)"
+        "--scenes-per-cell",
+        type=int,
+        default=PROCEDURAL_SCENES_PER_CELL,
+        help="procedural: scenes per cell (default %(default)s)",
     )
     suite.add_argument(
-        "--instances", type=int, default=None, help="procedural: instances per category (default 2)"
+        "--instances",
+        type=int,
+        default=PROCEDURAL_INSTANCES_PER_CATEGORY,
+        help="procedural: instances per category (default %(default)s)",
     )
     suite.set_defaults(func=cmd_make_suite)
     return parser
@@ -277,15 +284,13 @@ def cmd_make_suite(args) -> int:
         paths = write_realworld_suite(Path(out), seed=args.seed)
     else:
         out = args.out or f"scenarios/procedural_{args.split}"
-        sizes = {
-            key: value
-            for key, value in (
-                ("scenes_per_cell", args.scenes_per_cell),
-                ("instances_per_category", args.instances),
-            )
-            if value is not None
-        }
-        paths = write_procedural_suite(Path(out), seed=args.seed, split=args.split, **sizes)
+        paths = write_procedural_suite(
+            Path(out),
+            seed=args.seed,
+            split=args.split,
+            scenes_per_cell=args.scenes_per_cell,
+            instances_per_category=args.instances,
+        )
     print(f"wrote {len(paths)} scenes and suite.csv to {out}")
     return 0
 
