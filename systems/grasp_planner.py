@@ -66,9 +66,8 @@ from aograsp_drake.vocabulary import Outcome, PathFailure, SkipReason
 
 _logger = logging.getLogger(__name__)
 
-# probe_in_plane: the pull directions tried after the planned one, across the approach axis z_G:
-# along the closing axis y_G first (the pads bear on the part), then along x_G (they may slide).
-_IN_PLANE_DIRECTIONS_G = ((0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (1.0, 0.0, 0.0), (-1.0, 0.0, 0.0))
+# probe_in_plane: how many directions are tried after the planned one (see in_plane_directions_G).
+_NUM_PROBE_DIRECTIONS = 4
 # N: a hand pushed back less than this along the approach has not met anything.
 _MIN_PUSHBACK_FORCE = 3.0
 
@@ -122,8 +121,8 @@ class PlannerParams:
     follow_time_constant: float = 0.3
     follow_min_speed: float = 0.02
     # A part that has not given way along the planned direction after pull_probe_time: pull
-    # along the directions in the plane of its surface instead (across the approach axis,
-    # ±y_G then ±x_G: a sliding door), probe_time each, until one moves the hand
+    # along the directions in the plane of its surface instead (perpendicular to the planned
+    # one, nearest ±y_G first: a sliding door), probe_time each, until one moves the hand
     # min_pull_progress; the time spent on directions that did not give is added to the pull.
     probe_in_plane: bool = True
     probe_time: float = 0.5
@@ -192,6 +191,21 @@ class PlanState:
     q_return_start: np.ndarray | None = None
     pregrasp_path: PiecewisePolynomial | None = None  # with cloud_obstacles: q(t) to the pre-grasp
     planning_time_s: float = 0.0  # wall time in candidate checks and path search, all attempts
+
+
+def in_plane_directions_G(planned_G: np.ndarray) -> list[np.ndarray]:
+    """The probe directions for a pull along `planned_G` (G) that does not give: ±u then ±v, unit
+    vectors perpendicular to it, u nearest the closing axis y_G (the pads bear on the part along
+    it), v = planned × u (they may slide). Never back along the planned direction: an edge grasp
+    pulls along ±y_G already, and probing its reverse shuts a part that opened up to its stop."""
+    d = np.asarray(planned_G, float) / np.linalg.norm(planned_G)
+    for axis in (np.array([0.0, 1.0, 0.0]), np.array([1.0, 0.0, 0.0])):
+        u = axis - (axis @ d) * d
+        if np.linalg.norm(u) > 0.3:  # y_G almost along the pull: x_G's perpendicular part
+            break
+    u /= np.linalg.norm(u)
+    v = np.cross(d, u)
+    return [u, -u, v, -v]
 
 
 def min_jerk(tau: float) -> tuple[float, float]:
@@ -464,10 +478,12 @@ class GraspPlanner(LeafSystem):
             plan.probe_start = -1.0
             return
         plan.probe_time_spent += window
-        if plan.probes >= len(_IN_PLANE_DIRECTIONS_G):
+        if plan.probes >= _NUM_PROBE_DIRECTIONS:
+            # Nothing gave: the rest of the pull goes the planned way, the best guess there is.
+            plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
             plan.probe_start, plan.pull_stuck = -1.0, True
             return
-        plan.pull_direction_G = np.array(_IN_PLANE_DIRECTIONS_G[plan.probes], dtype=float)
+        plan.pull_direction_G = in_plane_directions_G(plan.direction_G)[plan.probes]
         plan.probes += 1
         plan.probe_start, plan.p_WG_probe_start = t, p_WG
 

@@ -8,7 +8,7 @@ from pydrake.systems.analysis import Simulator
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
 from aograsp_drake.scenario import Scenario
-from aograsp_drake.systems.grasp_planner import Phase
+from aograsp_drake.systems.grasp_planner import Phase, in_plane_directions_G
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
 from tests.conftest import own_object_scenario
 
@@ -88,3 +88,29 @@ def test_a_sliding_door_opens_only_when_the_pull_probes_in_plane(tmp_path, probe
         # second probe: the executed grasp may be the proposal turned 180° about its approach).
         assert plan.probes in (1, 2) and not plan.pull_stuck
         assert np.allclose(plan.X_WG.rotation() @ plan.pull_direction_G, [0.0, 1.0, 0.0], atol=0.2)
+
+
+@pytest.mark.parametrize(
+    "planned_G",
+    [(0.0, 0.0, -1.0), (0.0, 1.0, 0.0), (0.0, -0.96, 0.28), (0.6, 0.0, -0.8), (0.3, 0.3, 0.9)],
+    ids=["back_along_approach", "along_closing_axis", "edge_grasp", "tilted", "forward"],
+)
+def test_probe_directions_lie_in_the_plane_across_the_planned_pull(planned_G):
+    planned = np.asarray(planned_G) / np.linalg.norm(planned_G)
+    directions = in_plane_directions_G(planned)
+    assert len(directions) == 4
+    for direction in directions:
+        assert np.linalg.norm(direction) == pytest.approx(1.0)
+        # Across the planned pull, never back along it: an edge grasp already pulls along ±y_G,
+        # and probing -y_G there shut a box flap that had opened up to its stop.
+        assert abs(direction @ planned) < 1e-9
+    u, minus_u, v, minus_v = directions
+    assert np.allclose(minus_u, -u) and np.allclose(minus_v, -v)
+    assert abs(u @ v) < 1e-9
+
+
+def test_probe_directions_for_a_face_pull_are_the_pads_axes():
+    # The sliding door's case: pulling back along the approach, the probes are ±y_G, then ±x_G.
+    directions = in_plane_directions_G(np.array([0.0, 0.0, -1.0]))
+    assert np.allclose(directions[0], [0.0, 1.0, 0.0]) and np.allclose(directions[1], [0.0, -1.0, 0.0])
+    assert np.allclose(np.abs(directions[2]), [1.0, 0.0, 0.0])
