@@ -166,7 +166,9 @@ def test_three_nn_exact_ties_across_buckets():
     dist, idx = ops.three_nn(torch.from_numpy(unknown)[None], torch.from_numpy(known)[None])
     expected_dist, expected_idx = three_nn_reference(unknown, known)
     np.testing.assert_array_equal(idx[0].numpy(), expected_idx)
-    np.testing.assert_array_equal(dist[0].numpy(), expected_dist)
+    # The ties are decided on the indices; a distance may differ in its last bit between CPUs
+    # (fused multiply-add or not in the compiled kernel: 1.5e-8 on one 2-core VM).
+    np.testing.assert_allclose(dist[0].numpy(), expected_dist, rtol=2e-7, atol=0.0)
 
 
 def test_gather_rows_batched():
