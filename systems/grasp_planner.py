@@ -106,6 +106,9 @@ class PlannerParams:
     recentre_shortfall: float = 0.008
     recentre_backoff: float = 0.02
     recentre_time: float = 0.5
+    # N pressed along the approach while the pads close (not after a guarded stop): a pad
+    # meeting a round handle ahead of its centre pushes the compliant hand back off it.
+    close_press_force: float = 15.0
     close_min_time: float = 0.4
     close_timeout: float = 1.5
     stall_speed: float = 0.002  # m/s of finger travel: closed on something (or nothing).
@@ -657,12 +660,15 @@ class GraspPlanner(LeafSystem):
             V_WD = np.concatenate([np.zeros(3), ds / p.recentre_time * (p_end - p_start)])
             command = TaskSpaceCommand(X_WD=X_WD, V_WD=V_WD, posture=plan.q_pregrasp)
         elif plan.phase in (Phase.CLOSE,) and plan.X_WG is not None:
-            # After a guarded stop the grasp posture is ahead of the hand: null space only.
+            # After a guarded stop the grasp posture is ahead of the hand: null space only; and
+            # no press, which would push what the guard stopped at.
             stopped = plan.X_WGuardedStop is not None
+            press = 0.0 if stopped else p.close_press_force
             command = TaskSpaceCommand(
                 X_WD=plan.X_WGuardedStop if stopped else plan.X_WG,
                 posture=plan.q_grasp,
                 track_posture=p.track_posture and not stopped,
+                wrench_G=np.array([0.0, 0.0, 0.0, 0.0, 0.0, press]),
             )
         elif plan.phase in (Phase.ACTUATE, Phase.RELEASE) and plan.X_WG is not None:
             command = self._pull_command(q_now, plan, pulling=plan.phase == Phase.ACTUATE)

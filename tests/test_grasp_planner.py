@@ -209,3 +209,33 @@ def test_an_approach_stopped_short_by_a_finger_recentres_away_from_it(planner, c
             assert np.allclose(shift_G, [0.0, -contact_side * step, 0.0], atol=1e-9)
         else:
             assert np.allclose(shift_G, 0.0) and plan.recentres == 0
+
+
+@pytest.mark.parametrize("press_force", [0.0, 15.0])
+def test_the_hand_presses_along_the_approach_only_while_the_pads_close(planner, press_force):
+    """CLOSE commands close_press_force along +z_G (a pad meeting a round handle ahead of its
+    centre would push the compliant hand back off it), except after a guarded stop (it would push
+    what the guard stopped at); the pull that follows presses nothing."""
+    arm, scenario = planner
+    q = np.asarray(PANDA_HOME_POSITIONS)
+    pressing = GraspPlanner(
+        arm._plant,
+        np.asarray(scenario.robot.initial_positions),
+        PlannerParams(close_press_force=press_force, cloud_obstacles=False),
+    )
+    context = _fixed_inputs(pressing, [], [], q)
+    X_WG = arm._fk(q)
+    cases = ((Phase.CLOSE, None, press_force), (Phase.CLOSE, X_WG, 0.0), (Phase.ACTUATE, None, 0.0))
+    for phase, X_WGuardedStop, expected_z in cases:
+        state = PlanState(
+            phase=phase,
+            X_WG=X_WG,
+            X_WGuardedStop=X_WGuardedStop,
+            q_grasp=q,
+            direction_G=np.array([0.0, 0.0, -1.0]),
+            pull_direction_G=np.array([0.0, 0.0, -1.0]),
+            p_WG_actuation_start=X_WG.translation(),
+        )
+        context.SetAbstractState(0, state)
+        wrench_G = pressing.GetOutputPort("command").Eval(context).wrench_G
+        assert np.allclose(wrench_G, [0.0, 0.0, 0.0, 0.0, 0.0, expected_z])
