@@ -66,8 +66,6 @@ from aograsp_drake.vocabulary import Outcome, PathFailure, SkipReason
 
 _logger = logging.getLogger(__name__)
 
-# probe_in_plane: how many directions are tried after the planned one (see in_plane_directions_G).
-_NUM_PROBE_DIRECTIONS = 4
 # N: a hand pushed back less than this along the approach has not met anything.
 _MIN_PUSHBACK_FORCE = 3.0
 
@@ -481,12 +479,13 @@ class GraspPlanner(LeafSystem):
             plan.probe_start = -1.0
             return
         plan.probe_time_spent += window
-        if plan.probes >= _NUM_PROBE_DIRECTIONS:
+        directions_G = in_plane_directions_G(plan.direction_G)
+        if plan.probes >= len(directions_G):
             # Nothing gave: the rest of the pull goes the planned way, the best guess there is.
             plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
             plan.probe_start, plan.pull_stuck = -1.0, True
             return
-        plan.pull_direction_G = in_plane_directions_G(plan.direction_G)[plan.probes]
+        plan.pull_direction_G = directions_G[plan.probes]
         plan.probes += 1
         plan.probe_start, plan.p_WG_probe_start = t, p_WG
 
