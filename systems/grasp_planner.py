@@ -307,16 +307,21 @@ class GraspPlanner(LeafSystem):
 
     def plan_grasp(self, proposal, q_now: np.ndarray) -> tuple | str:
         """IK for the pre-grasp and grasp poses; the grasp flipped 180° about the approach
-        (the same parallel-jaw grasp) is tried too. Returns (X_WG, direction_G, q_pregrasp,
-        q_grasp, the path to the pre-grasp or None for the straight line) or why it is
-        infeasible (a SkipReason)."""
+        (the same parallel-jaw grasp) is tried too, then the point's alternative grasps (other
+        approaches, `ProposalParams.max_alternatives`) and their flips. Returns (X_WG,
+        direction_G, q_pregrasp, q_grasp, the path to the pre-grasp or None for the straight
+        line) or why the last of them is infeasible (a SkipReason)."""
         standoff = RigidTransform([0.0, 0.0, -self._params.pregrasp_standoff])
         flip = RigidTransform(RotationMatrix.MakeZRotation(np.pi))
         reason = SkipReason.UNREACHABLE
-        for X_WG, direction_G in (
+        candidates = []
+        for X_WGrasp, grasp_direction_G in [
             (proposal.X_WG, proposal.direction_of_motion_G),
-            (proposal.X_WG @ flip, flip.rotation().inverse() @ proposal.direction_of_motion_G),
-        ):
+            *proposal.alternatives,
+        ]:
+            candidates.append((X_WGrasp, grasp_direction_G))
+            candidates.append((X_WGrasp @ flip, flip.rotation().inverse() @ grasp_direction_G))
+        for X_WG, direction_G in candidates:
             q_pregrasp = self.solve_ik(X_WG @ standoff, q_now)
             if q_pregrasp is None:
                 continue

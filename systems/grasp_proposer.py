@@ -39,6 +39,8 @@ class WorldGraspProposal:
     quality: float
     point_index: int
     p_WPoint: np.ndarray
+    # Other grasps at the same point, best first: (X_WG, direction_of_motion_G).
+    alternatives: tuple = ()
 
 
 @dc.dataclass
@@ -104,6 +106,10 @@ class GraspProposer(LeafSystem):
                 quality=float(proposal.quality),
                 point_index=int(proposal.point_index),
                 p_WPoint=X_WC @ points_C[proposal.point_index],
+                alternatives=tuple(
+                    (X_WC @ RigidTransform(X_CG), np.asarray(direction_G, float))
+                    for X_CG, _, direction_G in proposal.alternatives
+                ),
             )
             for proposal in proposals_C
         ]

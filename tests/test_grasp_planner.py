@@ -1,5 +1,7 @@
 """The planner alone with fixed inputs: infeasible proposals are skipped, empty inputs end cleanly."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from pydrake.common.value import AbstractValue
@@ -239,3 +241,23 @@ def test_the_hand_presses_along_the_approach_only_while_the_pads_close(planner, 
         context.SetAbstractState(0, state)
         wrench_G = pressing.GetOutputPort("command").Eval(context).wrench_G
         assert np.allclose(wrench_G, [0.0, 0.0, 0.0, 0.0, 0.0, expected_z])
+
+
+def test_an_unreachable_grasp_falls_back_on_a_reachable_one_at_the_same_point(planner):
+    """A point whose best grasp comes from behind the arm's reach (approach along +x, toward
+    the robot) but which also carries a grasp from the front: the planner takes the point."""
+    p_WG = np.array([0.3, 0.1, 0.55])
+    from_behind = RotationMatrix.MakeYRotation(np.pi / 2)  # z_G along +x
+    from_front = RotationMatrix.MakeYRotation(-np.pi / 2)  # z_G along -x
+    proposal = _proposal(p_WG, from_behind)
+    plan = _run_perception(planner, [proposal], scores=np.ones(100))
+    assert plan.phase == Phase.DONE and plan.skipped == [(0, "unreachable")]
+    with_fallback = dataclasses.replace(
+        proposal, alternatives=((RigidTransform(from_front, p_WG), np.array([0.0, 0.0, -1.0])),)
+    )
+    plan = _run_perception(planner, [with_fallback], scores=np.ones(100))
+    assert plan.phase == Phase.PREGRASP and plan.proposal_index == 0 and plan.skipped == []
+    z_W = plan.X_WG.rotation().matrix()[:, 2]
+    assert z_W @ np.array([-1.0, 0.0, 0.0]) > 0.999
+    X_WG = planner[0]._fk(plan.q_grasp)
+    assert np.linalg.norm(X_WG.translation() - p_WG) < 0.002

@@ -280,3 +280,34 @@ def test_a_direction_of_motion_toward_the_rest_of_the_object_is_flipped():
         seen_C = seen.X_CG[:3, :3] @ seen.direction_of_motion_G
         assert seen_C[0] < -0.9  # the inner face's normal: back toward the cabinet
         assert motion_C[0] > 0.9  # away from it, the way the door opens
+
+
+def test_alternatives_are_the_points_other_approaches_best_first(bar_scene):
+    scores = _smooth_scores(bar_scene, bar_scene.truth["bar_center_C"], length=0.1)
+    plain = propose_grasps(bar_scene.points_C, bar_scene.normals_C, scores, top_k=6, max_alternatives=0)
+    assert all(p.alternatives == () for p in plain)
+    proposals = propose_grasps(
+        bar_scene.points_C,
+        bar_scene.normals_C,
+        scores,
+        top_k=6,
+        max_alternatives=2,
+        alternative_quality_ratio=0.3,
+    )
+    # The alternatives change nothing about the proposals themselves.
+    for a, b in zip(plain, proposals, strict=True):
+        np.testing.assert_array_equal(a.X_CG, b.X_CG)
+    assert any(p.alternatives for p in proposals)
+    for proposal in proposals:
+        qualities = [quality for _, quality, _ in proposal.alternatives]
+        assert len(qualities) <= 2 and qualities == sorted(qualities, reverse=True)
+        for X_CG, quality, direction_G in proposal.alternatives:
+            R = X_CG[:3, :3]
+            np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-9)
+            assert quality >= 0.3 * proposal.quality and quality > 0.0
+            # Another approach at the same point, pulling the same way in C.
+            assert R[:, 2] @ proposal.R_CG[:, 2] < np.cos(np.deg2rad(20.0))
+            assert np.linalg.norm(X_CG[:3, 3] - bar_scene.points_C[proposal.point_index]) < 0.031
+            np.testing.assert_allclose(
+                R @ direction_G, proposal.R_CG @ proposal.direction_of_motion_G, atol=1e-9
+            )

@@ -160,6 +160,11 @@ class GraspOrientations:
     approach_kind: np.ndarray  # (K,) APPROACH_NORMAL or APPROACH_CAMERA_RAY
     approach_tilt_deg: np.ndarray  # (K,) tilt from -n toward the interior (nan for camera ray)
     collisions: np.ndarray  # (K,) cloud points inside the gripper boxes at the chosen grasp
+    # The best grasp of every approach option (A of them, `_approach_option_table`'s order),
+    # the chosen one among them: what a planner falls back on when the arm cannot take it.
+    option_R_CG: np.ndarray | None = None  # (K, A, 3, 3)
+    option_p_CG: np.ndarray | None = None  # (K, A, 3)
+    option_quality: np.ndarray | None = None  # (K, A)
 
     def __len__(self) -> int:
         return len(self.candidate_indices)
@@ -183,6 +188,9 @@ class GraspOrientations:
             approach_kind=np.zeros(0, dtype=np.int64),
             approach_tilt_deg=np.zeros(0),
             collisions=np.zeros(0, dtype=np.int64),
+            option_R_CG=np.zeros((0, 0, 3, 3)),
+            option_p_CG=np.zeros((0, 0, 3)),
+            option_quality=np.zeros((0, 0)),
         )
 
 
@@ -497,29 +505,34 @@ def _evaluate_chunk(points_ext, normals_ext, n_points, tree, candidates, params)
         for name in ("quality", "width", "shift", "collisions"):
             setattr(best, name, np.where(better, getattr(score, name), getattr(best, name)))
 
-    best_a = np.argmax(best_selection, axis=1)
-    rows = np.arange(num_k)
-    angle = best_angle[rows, best_a][:, None]
-    z_axis = geometry.approach_C[rows, best_a]
-    y_axis = np.cos(angle) * geometry.b1_C[rows, best_a] + np.sin(angle) * geometry.b2_C[rows, best_a]
+    # Every approach option's best grasp (K, A, ...); the chosen option's is the grasp.
+    angle = best_angle[..., None]
+    z_axis = geometry.approach_C.astype(np.float64)
+    y_axis = np.cos(angle) * geometry.b1_C + np.sin(angle) * geometry.b2_C
     # The in-plane basis comes from float32 neighbourhood statistics: re-orthonormalise in
     # float64 so that R_CG is a rotation to machine precision (downstream code inverts it).
-    y_axis = _normalize(y_axis - np.einsum("kd,kd->k", y_axis, z_axis)[:, None] * z_axis)[0]
+    y_axis = _normalize(y_axis - np.einsum("kad,kad->ka", y_axis, z_axis)[..., None] * z_axis)[0]
     x_axis = np.cross(y_axis, z_axis)
-    R_CG = np.stack([x_axis, y_axis, z_axis], axis=-1)
-    p_CG = (
-        points_ext[candidates]
+    option_R_CG = np.stack([x_axis, y_axis, z_axis], axis=-1)
+    option_p_CG = (
+        points_ext[candidates][:, None, :]
         + params.grasp_depth * z_axis
-        + best.shift[rows, best_a].astype(np.float64)[:, None] * y_axis
+        + best.shift.astype(np.float64)[..., None] * y_axis
     )
+    option_quality = best.quality.astype(np.float64)
+    best_a = np.argmax(best_selection, axis=1)
+    rows = np.arange(num_k)
     return (
-        R_CG,
-        p_CG,
-        best.quality[rows, best_a].astype(np.float64),
+        option_R_CG[rows, best_a],
+        option_p_CG[rows, best_a],
+        option_quality[rows, best_a],
         best.width[rows, best_a].astype(np.float64),
         kinds[best_a],
         tilts[best_a],
         best.collisions[rows, best_a],
+        option_R_CG,
+        option_p_CG,
+        option_quality,
     )
 
 
@@ -568,8 +581,10 @@ def compute_grasp_orientations(
         )
         for start in range(0, len(candidate_indices), chunk)
     ]
-    R_CG, p_CG, quality, width, kinds, tilts, collisions = (np.concatenate(column) for column in zip(*parts))
+    columns = (np.concatenate(column) for column in zip(*parts))
+    R_CG, p_CG, quality, width, kinds, tilts, collisions, option_R_CG, option_p_CG, option_quality = columns
     quality = np.where(finite[candidate_indices], quality, 0.0)  # no grasp at a NaN point
+    option_quality = np.where(finite[candidate_indices, None], option_quality, 0.0)
     return GraspOrientations(
         candidate_indices=candidate_indices,
         R_CG=R_CG,
@@ -579,4 +594,7 @@ def compute_grasp_orientations(
         approach_kind=kinds.astype(np.int64),
         approach_tilt_deg=tilts.astype(np.float64),
         collisions=collisions.astype(np.int64),
+        option_R_CG=option_R_CG,
+        option_p_CG=option_p_CG,
+        option_quality=option_quality,
     )

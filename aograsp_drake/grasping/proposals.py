@@ -32,6 +32,9 @@ RANKINGS = (RANKING, "score")
 # Wider than a handle's protrusion (2-4 cm), so the mean normal around a point on the handle
 # is dominated by the door or drawer front behind it.
 PART_NORMAL_RADIUS = 0.05
+# An alternative grasp approaches at least this far (20°) from the grasps already offered at
+# its point: the camera-ray option of a face seen head-on is the normal approach again.
+_DISTINCT_APPROACH_COS = float(np.cos(np.deg2rad(20.0)))
 
 
 @dataclass
@@ -50,6 +53,12 @@ class ProposalParams:
     # the body, so pulling along it shuts the part. A centroid almost across the pull says
     # little (a box flap opened past vertical opens slightly toward the box's centre).
     away_from_object_cos: float = 0.25
+    # Each proposal also carries the best grasps of its point's other approach options (up to
+    # this many, of at least alternative_quality_ratio of its quality), best first, so that a
+    # planner whose arm cannot take a highly scored point's grasp tries another grasp there
+    # before a lower-scored point. 0: none.
+    max_alternatives: int = 2
+    alternative_quality_ratio: float = 0.5
 
     def as_kwargs(self) -> dict:
         return asdict(self)
@@ -65,6 +74,8 @@ class GraspProposal:
     quality: float  # geometric grasp quality in [0, 1]
     direction_of_motion_G: np.ndarray  # (3,) unit: surface normal away from the object, in G
     width: float  # estimated object width between the fingers, m
+    # Other grasps at the same point, best first: (X_CG (4, 4), quality, direction_of_motion_G).
+    alternatives: tuple = ()
 
     @property
     def R_CG(self) -> np.ndarray:
@@ -148,6 +159,8 @@ def propose_grasps(
     ranking: str = ProposalParams.ranking,
     part_normal_radius: float = ProposalParams.part_normal_radius,
     away_from_object_cos: float = ProposalParams.away_from_object_cos,
+    max_alternatives: int = ProposalParams.max_alternatives,
+    alternative_quality_ratio: float = ProposalParams.alternative_quality_ratio,
 ) -> list[GraspProposal]:
     """Up to top_k grasp proposals, best first (`ranking`: highest score x quality, then score;
     or "score": highest score, then quality).
@@ -161,6 +174,7 @@ def propose_grasps(
     this radius of the grasp point (m; 0: the grasp point's own normal).
     away_from_object_cos: flip the direction of motion where its cosine to the direction from
     the TCP to the cloud's centroid exceeds this (>= 1: never).
+    max_alternatives, alternative_quality_ratio: see `ProposalParams`.
     An empty cloud (or top_k <= 0) gives an empty list.
     """
     if ranking not in RANKINGS:
@@ -198,6 +212,9 @@ def propose_grasps(
         toward = np.einsum("ki,ki->k", direction_C, to_centroid_C) > away_from_object_cos
         direction_C = np.where(toward[:, None], -direction_C, direction_C)
     direction_G = np.einsum("kji,kj->ki", orientations.R_CG[kept], direction_C)
+    alternatives = _alternative_grasps(
+        orientations, kept, direction_C, max_alternatives, alternative_quality_ratio
+    )
     proposals = []
     for row, i in enumerate(kept):
         X_CG = np.eye(4)
@@ -211,6 +228,32 @@ def propose_grasps(
                 quality=float(orientations.quality[i]),
                 direction_of_motion_G=direction_G[row],
                 width=float(orientations.width[i]),
+                alternatives=alternatives[row],
             )
         )
     return proposals
+
+
+def _alternative_grasps(orientations, kept, direction_C, max_alternatives: int, quality_ratio: float) -> list:
+    """Per kept candidate: its other approach options' grasps, best first (see ProposalParams)."""
+    if max_alternatives <= 0 or orientations.option_quality is None:
+        return [()] * len(kept)
+    rows = []
+    for row, i in enumerate(kept):
+        quality = orientations.option_quality[i]
+        usable = (quality > 0.0) & (quality >= quality_ratio * orientations.quality[i])
+        approaches_C = [orientations.R_CG[i][:, 2]]
+        grasps = []
+        for a in np.argsort(-quality, kind="stable"):
+            approach_C = orientations.option_R_CG[i, a][:, 2]
+            if len(grasps) == max_alternatives:
+                break
+            if not usable[a] or max(approach_C @ taken for taken in approaches_C) > _DISTINCT_APPROACH_COS:
+                continue
+            approaches_C.append(approach_C)
+            X_CG = np.eye(4)
+            X_CG[:3, :3] = orientations.option_R_CG[i, a]
+            X_CG[:3, 3] = orientations.option_p_CG[i, a]
+            grasps.append((X_CG, float(quality[a]), X_CG[:3, :3].T @ direction_C[row]))
+        rows.append(tuple(grasps))
+    return rows
