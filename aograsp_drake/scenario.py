@@ -395,6 +395,15 @@ def _check_values(scenario: Scenario, filename: Path) -> None:
         )
     if scenario.perception.num_points < 1:
         problems.append(f"perception.num_points: must be positive, got {scenario.perception.num_points}")
+    if scenario.proposals.max_alternatives < 0:
+        problems.append(
+            f"proposals.max_alternatives: must be >= 0, got {scenario.proposals.max_alternatives}"
+        )
+    if not 0.0 <= scenario.proposals.alternative_quality_ratio <= 1.0:
+        problems.append(
+            "proposals.alternative_quality_ratio: must be within [0, 1], "
+            f"got {scenario.proposals.alternative_quality_ratio}"
+        )
     if scenario.policy.name not in POLICIES:
         problems.append(f"policy.name: unknown policy {scenario.policy.name!r} ({', '.join(POLICIES)})")
     for name in ("model_file", "metadata_file"):

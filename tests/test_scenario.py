@@ -35,6 +35,11 @@ def _write(tmp_path: Path, text: str) -> Path:
         ("robot:\n  initial_positions: [0, 1]\n", "robot.initial_positions: the Panda has 7 joints"),
         ("object:\n  model_file: nowhere.urdf\n", "object.model_file: file not found"),
         ("policy:\n  name: magic\n", "policy.name: unknown policy"),
+        ("proposals:\n  max_alternatives: -1\n", "proposals.max_alternatives: must be >= 0"),
+        (
+            "proposals:\n  alternative_quality_ratio: 2.0\n",
+            "proposals.alternative_quality_ratio: must be within",
+        ),
         ("robot: [1, 2\n", "not valid YAML"),
     ],
 )

@@ -245,9 +245,9 @@ def _alternative_grasps(orientations, kept, direction_C, max_alternatives: int, 
         approaches_C = [orientations.R_CG[i][:, 2]]
         grasps = []
         for a in np.argsort(-quality, kind="stable"):
-            approach_C = orientations.option_R_CG[i, a][:, 2]
             if len(grasps) == max_alternatives:
                 break
+            approach_C = orientations.option_R_CG[i, a][:, 2]
             if not usable[a] or max(approach_C @ taken for taken in approaches_C) > _DISTINCT_APPROACH_COS:
                 continue
             approaches_C.append(approach_C)
