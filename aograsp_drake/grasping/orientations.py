@@ -162,9 +162,9 @@ class GraspOrientations:
     collisions: np.ndarray  # (K,) cloud points inside the gripper boxes at the chosen grasp
     # The best grasp of every approach option (A of them, `_approach_option_table`'s order),
     # the chosen one among them: what a planner falls back on when the arm cannot take it.
-    option_R_CG: np.ndarray | None = None  # (K, A, 3, 3)
-    option_p_CG: np.ndarray | None = None  # (K, A, 3)
-    option_quality: np.ndarray | None = None  # (K, A)
+    option_R_CG: np.ndarray  # (K, A, 3, 3)
+    option_p_CG: np.ndarray  # (K, A, 3)
+    option_quality: np.ndarray  # (K, A)
 
     def __len__(self) -> int:
         return len(self.candidate_indices)

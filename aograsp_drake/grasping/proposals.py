@@ -236,7 +236,7 @@ def propose_grasps(
 
 def _alternative_grasps(orientations, kept, direction_C, max_alternatives: int, quality_ratio: float) -> list:
     """Per kept candidate: its other approach options' grasps, best first (see ProposalParams)."""
-    if max_alternatives <= 0 or orientations.option_quality is None:
+    if max_alternatives <= 0:
         return [()] * len(kept)
     rows = []
     for row, i in enumerate(kept):
