@@ -100,6 +100,10 @@ def _score(diagram, context, scenario: Scenario) -> dict:
         attempts.append((plan.proposal_index, plan.reason))
     joint_types = {part.link: part.joint_type for part in monitor.parts()}
     fields = score_attempts(attempts, [*record.previous_attempts, record], joint_types, scenario.task)
+    for attempt, travel, along_plan in plan.pull_travels:
+        fields["attempts"][attempt - 1].update(
+            pull_travel_m=round(travel, 4), pull_along_plan_m=round(along_plan, 4)
+        )
     fields["proposals_skipped"] = len(plan.skipped)
     # Why they were skipped (SkipReason names, counted over all attempts).
     fields["skip_reasons"] = dict(

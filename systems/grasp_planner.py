@@ -178,6 +178,9 @@ class PlanState:
     attempt_recentres: int = 0
     X_WRecentreStart: RigidTransform | None = None
     p_WG_actuation_start: np.ndarray | None = None
+    # Per attempt whose pull ended: (attempt, the hand's net travel over the pull (m), its
+    # component along the planned direction of motion (m)), from the arm's own kinematics.
+    pull_travels: list = dc.field(default_factory=list)
     # The pull's direction in G: the proposal's at the start, then (follow_time_constant > 0)
     # where the hand actually moves.
     pull_direction_G: np.ndarray | None = None
@@ -428,10 +431,10 @@ class GraspPlanner(LeafSystem):
             and plan.attempt < p.max_attempts
             and (failure := self._pull_failure(context, plan, q, elapsed))
         ):
-            plan.actuation_end = t
+            self._end_pull(plan, q, t)
             fail_attempt(failure, Phase.RELEASE)
         elif plan.phase == Phase.ACTUATE and elapsed >= p.actuation_duration + plan.probe_time_spent:
-            plan.actuation_end = t
+            self._end_pull(plan, q, t)
             go(Phase.RELEASE)
         elif plan.phase == Phase.RELEASE and elapsed >= p.release_time:
             if plan.retrying:
@@ -493,6 +496,13 @@ class GraspPlanner(LeafSystem):
         plan.pull_direction_G = directions_G[plan.probes]
         plan.probes += 1
         plan.probe_start, plan.p_WG_probe_start = t, p_WG
+
+    def _end_pull(self, plan: PlanState, q: np.ndarray, t: float) -> None:
+        plan.actuation_end = t
+        travel_W = self._fk(q).translation() - plan.p_WG_actuation_start
+        planned_W = plan.X_WG.rotation() @ np.asarray(plan.direction_G, float)
+        planned_W /= np.linalg.norm(planned_W)
+        plan.pull_travels.append((plan.attempt, float(np.linalg.norm(travel_W)), float(travel_W @ planned_W)))
 
     def _pull_failure(self, context, plan: PlanState, q: np.ndarray, elapsed: float) -> Outcome | None:
         """Whether the pull under way has failed, from the robot's own sensing only: the pads

@@ -40,6 +40,10 @@ def test_handle_grasp_opens_the_part(object_name):
     else:
         assert summary["joint_displacement"] >= 0.05
     assert summary["contact_kept"]
+    # The arm's own record of the pull: the hand went the planned way, no faster than commanded.
+    (attempt,) = summary["attempts"]
+    commanded = scenario.planner.pull_speed * scenario.planner.actuation_duration
+    assert 0.05 < attempt["pull_along_plan_m"] <= attempt["pull_travel_m"] <= 1.02 * commanded
 
 
 def test_grasp_on_the_fixed_cabinet_body_is_not_actuated():
@@ -86,6 +90,8 @@ def test_an_open_door_pushed_shut_is_closed_instead_not_success():
         10.0
     )
     assert summary["object_joint_displacement"][0] < 0.0
+    # Seen from the arm, the hand moved the planned way: only the part's state tells shut from open.
+    assert summary["attempts"][0]["pull_along_plan_m"] > 0.03
 
 
 def test_a_missed_first_attempt_is_retried_with_the_next_proposal():
@@ -104,6 +110,8 @@ def test_a_missed_first_attempt_is_retried_with_the_next_proposal():
     assert summary["outcome"] == Outcome.SUCCESS and summary["attempt"] == 2, summary
     assert [a["outcome"] for a in summary["attempts"]] == [Outcome.MISSED, Outcome.SUCCESS]
     assert [a["proposal_index"] for a in summary["attempts"]] == [0, 1]
+    # Only the second attempt pulled, and its pull is recorded as its own.
+    assert "pull_travel_m" not in summary["attempts"][0] and summary["attempts"][1]["pull_travel_m"] > 0.05
     assert scenario.simulation_duration < summary["sim_time"] <= 2 * scenario.simulation_duration
 
 
