@@ -16,7 +16,8 @@ def rotation_about_axis(axis: np.ndarray, angle: float) -> np.ndarray:
     return np.eye(3) + math.sin(angle) * K + (1.0 - math.cos(angle)) * K @ K
 
 
-def _transform(R: np.ndarray, p: np.ndarray) -> np.ndarray:
+def homogeneous_transform(R: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """The 4x4 pose with rotation R and translation p."""
     X = np.eye(4)
     X[:3, :3], X[:3, 3] = R, p
     return X
@@ -32,7 +33,9 @@ def handle_grasp(handle: dict, X_OP: np.ndarray | None = None) -> np.ndarray:
     y_G = np.cross(normal, np.asarray(handle["grasp_axis"], float))
     z_G = -normal / np.linalg.norm(normal)
     y_G /= np.linalg.norm(y_G)
-    X_OG = _transform(np.column_stack([np.cross(y_G, z_G), y_G, z_G]), np.asarray(handle["center"], float))
+    X_OG = homogeneous_transform(
+        np.column_stack([np.cross(y_G, z_G), y_G, z_G]), np.asarray(handle["center"], float)
+    )
     return X_OG if X_OP is None else np.asarray(X_OP, float) @ X_OG
 
 
@@ -44,7 +47,7 @@ def joint_motion(joint: dict, q: float) -> np.ndarray:
     axis = np.asarray(joint["axis"], float)
     axis = axis / np.linalg.norm(axis)
     if joint["type"] == "prismatic":
-        return _transform(np.eye(3), axis * q)
+        return homogeneous_transform(np.eye(3), axis * q)
     origin = np.asarray(joint["origin"], float)
     R = rotation_about_axis(axis, q)
-    return _transform(R, origin - R @ origin)
+    return homogeneous_transform(R, origin - R @ origin)

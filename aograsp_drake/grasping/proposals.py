@@ -21,6 +21,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from aograsp_drake.grasping.handles import homogeneous_transform
 from aograsp_drake.grasping.orientations import (
     OrientationParams,
     clean_normals,
@@ -217,9 +218,7 @@ def propose_grasps(
     )
     proposals = []
     for row, i in enumerate(kept):
-        X_CG = np.eye(4)
-        X_CG[:3, :3] = orientations.R_CG[i]
-        X_CG[:3, 3] = orientations.p_CG[i]
+        X_CG = homogeneous_transform(orientations.R_CG[i], orientations.p_CG[i])
         proposals.append(
             GraspProposal(
                 X_CG=X_CG,
@@ -251,9 +250,7 @@ def _alternative_grasps(orientations, kept, direction_C, max_alternatives: int, 
             if not usable[a] or max(approach_C @ taken for taken in approaches_C) > _DISTINCT_APPROACH_COS:
                 continue
             approaches_C.append(approach_C)
-            X_CG = np.eye(4)
-            X_CG[:3, :3] = orientations.option_R_CG[i, a]
-            X_CG[:3, 3] = orientations.option_p_CG[i, a]
+            X_CG = homogeneous_transform(orientations.option_R_CG[i, a], orientations.option_p_CG[i, a])
             grasps.append((X_CG, float(quality[a]), X_CG[:3, :3].T @ direction_C[row]))
         rows.append(tuple(grasps))
     return rows

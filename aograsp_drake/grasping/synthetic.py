@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from aograsp_drake.grasping.handles import homogeneous_transform
+
 
 @dataclass
 class SyntheticCloud:
@@ -194,9 +196,7 @@ def door_edge_slab(
     points_C = (points_O - camera_O) @ R_OC  # R_CO @ (p_O - p_OC), row-wise
     normals_C = normals_O @ R_OC
     visible = _front_facing(points_C, normals_C)  # convex slab: no occlusion
-    X_CO = np.eye(4)
-    X_CO[:3, :3] = R_CO
-    X_CO[:3, 3] = -R_CO @ camera_O
+    X_CO = homogeneous_transform(R_CO, -R_CO @ camera_O)
     truth = {
         "thickness_axis_C": R_CO @ np.array([0.0, 0.0, 1.0]),
         "edge_axis_C": R_CO @ np.array([0.0, 1.0, 0.0]),
