@@ -15,6 +15,7 @@ from pydrake.systems.controllers import InverseDynamicsController
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import ConstantValueSource, ConstantVectorSource
 
+from aograsp_drake import gripper_model
 from aograsp_drake.collision_check import EnvironmentCollisionChecker
 from aograsp_drake.grasping import make_policy_scorer
 from aograsp_drake.plant_assembly import GRIPPER, OBJECT, PANDA, MakeArmControllerPlant, body_indices
@@ -233,6 +234,10 @@ def MakeEpisodeDiagram(
             robot_body_indices=body_indices(plant, GRIPPER) + body_indices(plant, PANDA),
             fixed_object_body_indices=[b for b in body_indices(plant, OBJECT) if b not in movable],
             target_part=scenario.object.target_part,
+            pad_body_indices=tuple(
+                int(plant.GetBodyByName(name, plant.GetModelInstanceByName(GRIPPER)).index())
+                for name in gripper_model.FINGER_BODIES
+            ),
         )
     )
     monitor.set_name("monitor")

@@ -1,6 +1,7 @@
 """Build, simulate and summarise one scenario episode."""
 
 import collections
+import math
 import time
 
 import numpy as np
@@ -99,7 +100,11 @@ def _score(diagram, context, scenario: Scenario) -> dict:
     if len(attempts) < plan.attempt:  # the episode ran out of time inside an attempt
         attempts.append((plan.proposal_index, plan.reason))
     joint_types = {part.link: part.joint_type for part in monitor.parts()}
-    fields = score_attempts(attempts, [*record.previous_attempts, record], joint_types, scenario.task)
+    records = [*record.previous_attempts, record]
+    fields = score_attempts(attempts, records, joint_types, scenario.task)
+    for entry, attempt_record in zip(fields["attempts"], records):
+        if math.isfinite(attempt_record.pad_wedge_angle_deg):
+            entry["pad_wedge_angle_deg"] = round(attempt_record.pad_wedge_angle_deg, 1)
     for attempt, travel, along_plan in plan.pull_travels:
         fields["attempts"][attempt - 1].update(
             pull_travel_m=round(travel, 4), pull_along_plan_m=round(along_plan, 4)

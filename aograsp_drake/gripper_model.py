@@ -23,6 +23,8 @@ BASE_LINK = "robotiq_base"
 TCP_LINK = "tcp"
 LEFT_FINGER_JOINT = "left_finger_joint"
 RIGHT_FINGER_JOINT = "right_finger_joint"
+# The finger links (left: +y_G), each carrying its pad.
+FINGER_BODIES = ("left_finger", "right_finger")
 FINGER_ACTUATOR = "finger_motor"
 # Pads stop 1 mm apart when closed on nothing: face-to-face box contact at zero distance
 # makes FCL throw, and a real 2F-85 does not close fully flat either.

@@ -33,7 +33,6 @@ from aograsp_drake.scenario import Scenario
 VOXEL_BODY = "obstacle_voxels"
 # The voxels the fingers may touch (all of them, or those near the grasp point).
 TOUCHABLE_VOXEL_BODY = "touchable_voxels"
-FINGER_BODIES = ("left_finger", "right_finger")
 NUM_ARM_JOINTS = 7
 
 
@@ -104,7 +103,7 @@ class PlanningWorld:
             )
         finally:
             drake_logger.setLevel(level)
-        for name in FINGER_BODIES:
+        for name in gripper_model.FINGER_BODIES:
             self._checker.SetCollisionFilteredBetween(
                 plant.GetBodyByName(name, gripper), voxel_bodies[TOUCHABLE_VOXEL_BODY], True
             )

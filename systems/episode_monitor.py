@@ -6,7 +6,9 @@ pads touch when the actuation starts, whether that contact is kept through the a
 (gaps shorter than `max_contact_gap` are forgiven: point contact chatters), how far the target
 joint opened (+q, the object metadata's convention) and how far it closed, contact between the
 robot and the object's fixed parts, and the deepest penetration seen. `aograsp_drake.scoring`
-turns this record into an outcome. With retries (the planner's `attempt` input counts them) each
+turns this record into an outcome. It also records how the pads press on the object at the end
+of the close (`pad_wedge_angle_deg`, a diagnostic of why a grasp holds or slips; nothing
+scores or plans with it). With retries (the planner's `attempt` input counts them) each
 attempt gets a fresh record; the ones before stay in `previous_attempts`.
 """
 
@@ -29,6 +31,18 @@ class PartInfo:
     position_index: int  # index into the object model instance's positions
 
 
+def pad_wedge_angle_deg(normal_left_W: np.ndarray | None, normal_right_W: np.ndarray | None) -> float:
+    """How far (deg) the two pads' contact normals (each from the object into the pad) are
+    from opposite: near 0 when the pads press on parallel faces from either side (a pinch
+    that holds), near 90 when they press on two faces of one edge or corner (a wedge that
+    squeezes the part out between them); nan when either pad has no contact."""
+    if normal_left_W is None or normal_right_W is None:
+        return float("nan")
+    left = np.asarray(normal_left_W, float) / np.linalg.norm(normal_left_W)
+    right = np.asarray(normal_right_W, float) / np.linalg.norm(normal_right_W)
+    return float(np.degrees(np.arccos(np.clip(-left @ right, -1.0, 1.0))))
+
+
 @dc.dataclass
 class EpisodeRecord:
     target_part: str = ""
@@ -45,6 +59,9 @@ class EpisodeRecord:
     contact_at_end: bool = False
     touched_fixed_parts: bool = False
     max_penetration: float = 0.0
+    # At the close's last sample: how far the pads' contact normals are from opposite (see
+    # pad_wedge_angle_deg); nan when a pad touched nothing of the object.
+    pad_wedge_angle_deg: float = float("nan")
     actuation_started: bool = False
     actuation_finished: bool = False
     attempt: int = 1
@@ -60,12 +77,16 @@ class EpisodeMonitor(LeafSystem):
         fixed_object_body_indices: list[int],
         target_part: str = "",
         period: float = 0.01,
+        pad_body_indices: tuple[int, int] | None = None,
     ):
+        """`pad_body_indices`: the (left, right) finger bodies, whose contacts give
+        `pad_wedge_angle_deg` (None: not recorded)."""
         LeafSystem.__init__(self)
         self._parts = {part.body_index: part for part in parts}
         self._gripper = set(int(i) for i in gripper_body_indices)
         self._robot = set(int(i) for i in robot_body_indices)
         self._fixed = set(int(i) for i in fixed_object_body_indices)
+        self._pads = tuple(int(i) for i in pad_body_indices) if pad_body_indices is not None else ()
         self._requested_target = target_part
         self._period = period
         self._contacts = self.DeclareAbstractInputPort(
@@ -95,13 +116,29 @@ class EpisodeMonitor(LeafSystem):
                     fixed = True
         return parts, fixed, depth
 
+    def _pad_normals(self, contacts: ContactResults) -> list:
+        """Per pad body: the force-weighted mean contact normal from the object into it (W)."""
+        sums = {pad: np.zeros(3) for pad in self._pads}
+        for i in range(contacts.num_point_pair_contacts()):
+            info = contacts.point_pair_contact_info(i)
+            a, b = int(info.bodyA_index()), int(info.bodyB_index())
+            # nhat_BA_W points from B into A.
+            for pad, other, sign in ((a, b, 1.0), (b, a, -1.0)):
+                if pad in sums and (other in self._parts or other in self._fixed):
+                    force = float(np.linalg.norm(info.contact_force()))
+                    sums[pad] += sign * force * np.asarray(info.point_pair().nhat_BA_W)
+        return [total if np.linalg.norm(total) > 1e-9 else None for total in sums.values()]
+
     def _update(self, context, state) -> None:
         record: EpisodeRecord = dc.replace(context.get_abstract_state(self._record_index).get_value())
         attempt = int(self._attempt.Eval(context)[0])
         if attempt > record.attempt:
             record = EpisodeRecord(attempt=attempt, previous_attempts=[*record.previous_attempts, record])
         phase = Phase(int(self._phase.Eval(context)[0]))
-        touched, fixed, depth = self._touched(self._contacts.Eval(context))
+        contacts = self._contacts.Eval(context)
+        touched, fixed, depth = self._touched(contacts)
+        if phase == Phase.CLOSE and self._pads:
+            record.pad_wedge_angle_deg = pad_wedge_angle_deg(*self._pad_normals(contacts))
         record.touched_fixed_parts |= fixed
         record.max_penetration = max(record.max_penetration, depth)
         q_object = self._object_state.Eval(context)[: len(self._parts)] if self._object_state else np.zeros(0)

@@ -44,6 +44,8 @@ def test_handle_grasp_opens_the_part(object_name):
     (attempt,) = summary["attempts"]
     commanded = scenario.planner.pull_speed * scenario.planner.actuation_duration
     assert 0.05 < attempt["pull_along_plan_m"] <= attempt["pull_travel_m"] <= 1.02 * commanded
+    # The pads pressed on the handle from opposite sides.
+    assert attempt["pad_wedge_angle_deg"] < 20.0
 
 
 def test_grasp_on_the_fixed_cabinet_body_is_not_actuated():
@@ -59,6 +61,24 @@ def test_grasp_on_the_fixed_cabinet_body_is_not_actuated():
     summary = run_episode(scenario, fixed_proposals=[_proposal(scenario, X_OG)])
     assert summary["outcome"] == "not_actuated", summary
     assert summary["target_part"] == ""
+    # Across the panel's thickness the pads press on its two parallel faces.
+    assert summary["attempts"][0]["pad_wedge_angle_deg"] < 10.0
+
+
+def test_a_pinch_across_a_door_corner_is_a_wedge_that_slips():
+    """A closed dishwasher door pinched across its bottom corner (approach -x into the front,
+    the closing axis 65° from vertical: the grasp a development scene's top proposal took). The
+    pads end on the door's bottom and side faces, perpendicular to each other, and the part
+    is squeezed out as the pull starts."""
+    scenario = library_object_scenario("Dishwasher:100003")
+    y_G = np.array([0.0, -0.422, -0.907]) / np.linalg.norm([0.0, -0.422, -0.907])
+    z_G = np.array([-1.0, 0.0, 0.0])
+    R_OG = RotationMatrix(np.column_stack([np.cross(y_G, z_G), y_G, z_G]))
+    summary = run_episode(
+        scenario, fixed_proposals=[_proposal(scenario, RigidTransform(R_OG, [0.364, 0.289, 0.101]))]
+    )
+    assert summary["outcome"] == Outcome.SLIPPED, summary
+    assert summary["attempts"][0]["pad_wedge_angle_deg"] > 60.0
 
 
 def test_no_feasible_grasp_ends_cleanly():
