@@ -79,8 +79,8 @@ class EpisodeMonitor(LeafSystem):
         period: float = 0.01,
         pad_body_indices: tuple[int, int] | None = None,
     ):
-        """`pad_body_indices`: the (left, right) finger bodies, whose contacts give
-        `pad_wedge_angle_deg` (None: not recorded)."""
+        """`pad_body_indices`: the (left, right) finger bodies (each carries its pad), whose
+        contacts with the object give `pad_wedge_angle_deg` (None: not recorded)."""
         LeafSystem.__init__(self)
         self._parts = {part.body_index: part for part in parts}
         self._gripper = set(int(i) for i in gripper_body_indices)
