@@ -67,7 +67,7 @@ def test_grasp_on_the_fixed_cabinet_body_is_not_actuated():
 
 def test_a_pinch_across_a_door_corner_is_a_wedge_that_slips():
     """A closed dishwasher door pinched across its bottom corner (approach -x into the front,
-    the closing axis 65° from vertical: the grasp a development scene's top proposal took). The
+    the closing axis 25° from vertical: the grasp a development scene's top proposal took). The
     pads end on the door's bottom and side faces, perpendicular to each other, and the part
     is squeezed out as the pull starts."""
     scenario = library_object_scenario("Dishwasher:100003")
