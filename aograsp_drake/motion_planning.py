@@ -78,8 +78,7 @@ def plan_joint_path(
     test query: 2 to 7 rad after shortcutting, against 1 rad straight), and a search takes
     about 0.1 s. Each found path gets `shortcut_iterations` random shortcuts. `seed` drives the
     shortcuts and OMPL's sampler: the same query with the same seed gives the same path,
-    whatever the process planned before (unless `timeout_s` cuts the searches short). A seed
-    is a small int >= 0: OMPL's seed sequence is drawn through `seed * num_searches` first.
+    whatever the process planned before (unless `timeout_s` cuts the searches short).
     Non-finite or out-of-limit ends are a ValueError: the caller's bug, not a planning outcome.
     """
     if not (timeout_s > 0 and np.isfinite(timeout_s)):
