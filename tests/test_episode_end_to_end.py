@@ -71,7 +71,8 @@ def test_a_pinch_across_a_door_corner_is_a_wedge_that_slips():
     pads end on the door's bottom and side faces, perpendicular to each other, and the part
     is squeezed out as the pull starts."""
     scenario = library_object_scenario("Dishwasher:100003")
-    y_G = np.array([0.0, -0.422, -0.907]) / np.linalg.norm([0.0, -0.422, -0.907])
+    y_G = np.array([0.0, -0.422, -0.907])
+    y_G /= np.linalg.norm(y_G)
     z_G = np.array([-1.0, 0.0, 0.0])
     R_OG = RotationMatrix(np.column_stack([np.cross(y_G, z_G), y_G, z_G]))
     summary = run_episode(
