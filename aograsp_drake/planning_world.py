@@ -8,13 +8,15 @@ world (`set_obstacle_voxels`, e.g. from `perception.occupied_voxels`), replaced 
 
 The finger bodies may touch the voxels (all of them, or those near a given grasp point): the
 pads are meant to touch the part being grasped, and the voxels of that part lie exactly where
-they close. The palm (`robotiq_base`) and every arm link must stay clear of every voxel.
+they close. Inside `fingers_kept_clear` they may not (the move to the pre-grasp, which should
+touch nothing). The palm (`robotiq_base`) and every arm link must stay clear of every voxel.
 Configurations are the arm's 7 joint angles; the fingers stay at `finger_travel` (0 = fully
 open, the posture the arm moves and approaches in).
 """
 
 from __future__ import annotations
 
+import contextlib
 import logging
 
 import numpy as np
@@ -103,10 +105,9 @@ class PlanningWorld:
             )
         finally:
             drake_logger.setLevel(level)
-        for name in gripper_model.FINGER_BODIES:
-            self._checker.SetCollisionFilteredBetween(
-                plant.GetBodyByName(name, gripper), voxel_bodies[TOUCHABLE_VOXEL_BODY], True
-            )
+        self._finger_bodies = [plant.GetBodyByName(name, gripper) for name in gripper_model.FINGER_BODIES]
+        self._touchable_body = voxel_bodies[TOUCHABLE_VOXEL_BODY]
+        self._set_fingers_may_touch(True)
         self._num_boxes = sum(len(centres) for centres, _ in boxes.values())
         # Full plant positions are the arm's 7 angles then the two finger travels.
         lower, upper = plant.GetPositionLowerLimits(), plant.GetPositionUpperLimits()
@@ -200,6 +201,20 @@ class PlanningWorld:
         }
         self._build(boxes)
         self._num_voxels = len(voxels_W)
+
+    def _set_fingers_may_touch(self, may_touch: bool) -> None:
+        for finger in self._finger_bodies:
+            self._checker.SetCollisionFilteredBetween(finger, self._touchable_body, may_touch)
+
+    @contextlib.contextmanager
+    def fingers_kept_clear(self):
+        """Checks inside it keep the fingers, too, clear of every voxel: the checker's filter,
+        not a rebuild (the grasp point differs per candidate, the model is built once per view)."""
+        self._set_fingers_may_touch(False)
+        try:
+            yield self
+        finally:
+            self._set_fingers_may_touch(True)
 
     def config_free(self, q: np.ndarray) -> bool:
         return bool(self._checker.CheckConfigCollisionFree(self.full_positions(q)))

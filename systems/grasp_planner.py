@@ -339,7 +339,11 @@ class GraspPlanner(LeafSystem):
                 # which nests this module's PlannerParams.
                 from aograsp_drake.motion_planning import plan_joint_path
 
-                if not (world.config_free(q_pregrasp) and world.config_free(q_grasp)):
+                # The pads may touch the seen part at the grasp and on the way in to it; on the
+                # way to the pre-grasp, nothing may.
+                with world.fingers_kept_clear():
+                    pregrasp_free = world.config_free(q_pregrasp)
+                if not (pregrasp_free and world.config_free(q_grasp)):
                     reason = SkipReason.GRASP_COLLISION
                     continue
                 if not world.edge_free(q_pregrasp, q_grasp):
@@ -347,7 +351,8 @@ class GraspPlanner(LeafSystem):
                     continue
                 # The measured posture can sit a hair outside a joint limit (a limit pressed, a push).
                 q_from = np.clip(q_now, world.q_lower, world.q_upper)
-                path = plan_joint_path(world, q_from, q_pregrasp, timeout_s=self._params.planning_timeout)
+                with world.fingers_kept_clear():
+                    path = plan_joint_path(world, q_from, q_pregrasp, timeout_s=self._params.planning_timeout)
                 if isinstance(path, str):
                     reason = (
                         SkipReason.PLANNING_TIMEOUT

@@ -35,13 +35,13 @@ def _proposal(X_WG: RigidTransform) -> WorldGraspProposal:
     return WorldGraspProposal(X_WG, np.array([0.0, 0.0, -1.0]), 0.9, 1.0, 0, X_WG.translation())
 
 
-def _perceive(planner, proposals, q_now=Q_START):
+def _perceive(planner, proposals, q_now=Q_START, voxels_W=BLOCK):
     context = planner.CreateDefaultContext()
     planner.GetInputPort("grasp_proposals").FixValue(context, AbstractValue.Make(proposals))
     planner.GetInputPort("scores").FixValue(context, AbstractValue.Make(np.ones(100)))
     planner.GetInputPort("panda.state").FixValue(context, np.concatenate([q_now, np.zeros(7)]))
     planner.GetInputPort("gripper.state").FixValue(context, np.zeros(4))
-    planner.GetInputPort("obstacle_voxels_W").FixValue(context, AbstractValue.Make(BLOCK))
+    planner.GetInputPort("obstacle_voxels_W").FixValue(context, AbstractValue.Make(voxels_W))
     Simulator(planner, context).AdvanceTo(0.1)
     return planner.GetOutputPort("plan").Eval(context)
 
@@ -97,3 +97,39 @@ def test_a_measured_posture_a_hair_past_a_joint_limit_still_plans(planner_and_wo
     X_WG = planner._fk(Q_START) @ RigidTransform([0.0, 0.0, 0.05])
     plan = _perceive(planner, [_proposal(X_WG)], q_now)
     assert plan.phase == Phase.PREGRASP, plan.skipped
+
+
+def _finger_point_W(world, q, p_FQ=(0.0, 0.004, 0.0)):
+    plant = world.plant
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, world.full_positions(q))
+    return plant.EvalBodyPoseInWorld(context, plant.GetBodyByName("left_finger")) @ np.asarray(p_FQ)
+
+
+def test_the_fingers_may_touch_the_seen_scene_at_the_grasp_not_on_the_way_to_the_pre_grasp(planner_and_world):
+    """A seen cube where a pad is at the grasp is the part being grasped; one that a fingertip
+    would sweep through on the way to the pre-grasp is something to go around."""
+    planner, world = planner_and_world
+    standoff = planner.params().pregrasp_standoff
+    X_WG = planner._fk(Q_START) @ RigidTransform([0.0, 0.0, 0.05])
+    q_pregrasp = planner.solve_ik(X_WG @ RigidTransform([0.0, 0.0, -standoff]), Q_START)
+    q_grasp = planner.solve_ik(X_WG, q_pregrasp)
+    at_grasp = _perceive(planner, [_proposal(X_WG)], voxels_W=_finger_point_W(world, q_grasp)[None])
+    assert at_grasp.phase == Phase.PREGRASP and at_grasp.skipped == [], at_grasp.skipped
+    # The hand swung 0.5 rad about the base: only a fingertip crosses the cube halfway back
+    # (3 voxels wide: a fingertip moves about 2 cm per edge check step of joint 1).
+    q_now = Q_START + np.array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    fingertip_W = _finger_point_W(world, 0.5 * (q_now + q_pregrasp), (0.0, 0.004, 0.02))
+    offsets = VOXEL * np.stack(np.meshgrid(*3 * [np.arange(-1, 2)], indexing="ij"), -1).reshape(-1, 3)
+    swept = _perceive(planner, [_proposal(X_WG)], q_now, voxels_W=fingertip_W + offsets)
+    assert swept.phase == Phase.PREGRASP and swept.skipped == [], swept.skipped
+    assert world.edge_free(q_now, swept.q_pregrasp), "only the fingers meet the cube"
+    path = swept.pregrasp_path
+    assert path is not None, "the straight move would sweep a fingertip through the cube"
+    # No finger touches the cube (unpadded: edge checks every 0.02 rad can cut a corner of the
+    # 5 mm padding, a fingertip moving up to 2 cm between them).
+    unpadded = PlanningWorld(Scenario(), resolve_scenario_object(Scenario()), env_padding=0.0)
+    unpadded.set_obstacle_voxels(fingertip_W + offsets, VOXEL)
+    samples = [path.value(t).ravel() for t in np.linspace(0.0, path.end_time(), 400)]
+    with unpadded.fingers_kept_clear():
+        assert all(unpadded.configs_free(samples))

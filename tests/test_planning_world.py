@@ -132,6 +132,20 @@ def test_fingers_touch_only_voxels_near_the_given_grasp_point(scene):
     assert not world.config_free(Q_REACH)
 
 
+def test_fingers_kept_clear_makes_every_voxel_an_obstacle_for_the_fingers_too(scene):
+    _, _, world = scene
+    pad_W = _body_point_W(world, Q_REACH, "left_finger", (0.0, 0.004, 0.0))
+    world.set_obstacle_voxels(pad_W[None], VOXEL)
+    assert world.config_free(Q_REACH)
+    with world.fingers_kept_clear():
+        assert not world.config_free(Q_REACH)
+        assert world.config_free(Q_TUCKED)
+    assert world.config_free(Q_REACH), "leaving it lets the fingers touch again"
+    with pytest.raises(RuntimeError), world.fingers_kept_clear():
+        raise RuntimeError("a failed check inside")
+    assert world.config_free(Q_REACH)
+
+
 def test_environment_checker_samples_a_segment_densely(monkeypatch):
     """Five samples of a long joint move skipped whatever lay between them (an arm swinging
     through the support); every joint must move at most EDGE_STEP between checked samples."""
