@@ -30,7 +30,8 @@ START_IN_COLLISION = PathFailure.START_IN_COLLISION
 GOAL_IN_COLLISION = PathFailure.GOAL_IN_COLLISION
 PLANNING_TIMEOUT = PathFailure.PLANNING_TIMEOUT
 
-_ompl_seed: int | None = None
+# OMPL's process-wide seed (any positive value; see `_reset_ompl_random`).
+_OMPL_SEED = 1
 
 
 @dc.dataclass
@@ -76,7 +77,8 @@ def plan_joint_path(
     shortcut path is kept: one search's path can wander far in the joint box (measured on the
     test query: 2 to 7 rad after shortcutting, against 1 rad straight), and a search takes
     about 0.1 s. Each found path gets `shortcut_iterations` random shortcuts. `seed` drives the
-    shortcuts, and OMPL's sampler on the process's first query (see `_rrt_connect`).
+    shortcuts and OMPL's sampler: the same query with the same seed gives the same path,
+    whatever the process planned before (unless `timeout_s` cuts the searches short).
     Non-finite or out-of-limit ends are a ValueError: the caller's bug, not a planning outcome.
     """
     if not (timeout_s > 0 and np.isfinite(timeout_s)):
@@ -96,7 +98,7 @@ def plan_joint_path(
         remaining = timeout_s - (time.perf_counter() - t0)
         if search > 0 and remaining <= 0:
             break
-        raw = _rrt_connect(world, q_start, q_goal, max(remaining, 1e-3), seed)
+        raw = _rrt_connect(world, q_start, q_goal, max(remaining, 1e-3), seed * num_searches + search)
         if raw is None:
             continue
         waypoints = shortcut(world, raw, rng, shortcut_iterations)
@@ -109,22 +111,35 @@ def plan_joint_path(
     return best
 
 
+def _reset_ompl_random(stream: int) -> None:
+    """Puts OMPL's random generators at the start of `stream` (>= 0), whatever ran before.
+
+    OMPL seeds each new generator (a planner's sampler) from one process-wide seed sequence.
+    `RNG.setSeed` after the first generator logs an error and restarts that sequence from the
+    process's first seed rather than the given one; so a restart (quietly) before every search
+    makes the search repeatable, and drawing `stream` generators after it gives each seed and
+    search of a query its own sampler."""
+    from ompl import util as ou
+
+    level = ou.getLogLevel()
+    ou.setLogLevel(ou.LOG_NONE)
+    try:
+        ou.RNG.setSeed(_OMPL_SEED)
+    finally:
+        ou.setLogLevel(level)
+    for _ in range(stream):
+        ou.RNG()
+
+
 def _rrt_connect(
-    world: PlanningWorld, q_start: np.ndarray, q_goal: np.ndarray, timeout_s: float, seed: int
+    world: PlanningWorld, q_start: np.ndarray, q_goal: np.ndarray, timeout_s: float, stream: int
 ) -> np.ndarray | None:
     from ompl import base as ob
     from ompl import geometric as og
     from ompl import util as ou
 
-    global _ompl_seed
     ou.setLogLevel(ou.LOG_WARN)
-    # OMPL seeds every sampler from one global generator that can be seeded once, before its
-    # first use (later seeds only print an error, and 0 is refused). So the first query of a
-    # process fixes the seed: a process's sequence of queries is repeatable, a single query
-    # inside it depends on the queries before it.
-    if _ompl_seed is None:
-        _ompl_seed = int(seed) + 1
-        ou.RNG.setSeed(_ompl_seed)
+    _reset_ompl_random(stream)
     space = ob.RealVectorStateSpace(NUM_ARM_JOINTS)
     bounds = ob.RealVectorBounds(NUM_ARM_JOINTS)
     for i, (lower, upper) in enumerate(zip(world.q_lower, world.q_upper)):

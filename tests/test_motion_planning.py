@@ -52,6 +52,18 @@ def test_path_goes_around_a_block_on_the_straight_path(world):
     assert path.planning_time_s < 5.0
 
 
+def test_a_query_gives_the_same_path_whatever_was_planned_before(world):
+    """An evaluation worker plans scene after scene: a scene's path must not depend on them."""
+    first = plan_joint_path(world, Q_START, Q_GOAL, timeout_s=5.0, seed=0)
+    plan_joint_path(world, Q_GOAL, Q_START, timeout_s=5.0, seed=3)  # an unrelated query between
+    again = plan_joint_path(world, Q_START, Q_GOAL, timeout_s=5.0, seed=0)
+    other_seed = plan_joint_path(world, Q_START, Q_GOAL, timeout_s=5.0, seed=1)
+    assert all(isinstance(path, JointPath) for path in (first, again, other_seed))
+    np.testing.assert_array_equal(first.waypoints, again.waypoints)
+    assert first.raw_waypoints == again.raw_waypoints
+    assert not np.array_equal(first.waypoints, other_seed.waypoints)
+
+
 def test_free_straight_segment_is_taken_as_is(world):
     q_goal = Q_START + np.array([0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3])
     path = plan_joint_path(world, Q_START, q_goal)
