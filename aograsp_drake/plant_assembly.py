@@ -287,24 +287,56 @@ def floor_box() -> StaticBox:
 
 
 def object_support_box(X_WO: RigidTransform, metadata: dict) -> StaticBox | None:
-    """A table-like block under an object placed above the floor, matching its footprint."""
+    """A table-like block under an object placed above the floor, matching its footprint.
+
+    An object turned about its front axis (a side-hinged door now hinged on top, say) stands
+    on the box of its turned footprint, the block's top at its lowest corner; an upright one
+    (any yaw) on its frame's origin, the bottom of its footprint."""
     height = X_WO.translation()[2]
     bbox = metadata.get("bbox")
     if height <= 1e-3 or not bbox:
         return None
-    lower, upper = np.asarray(bbox["min"], float), np.asarray(bbox["max"], float)
+    # S: O's position, yawed with O's front (+x), z up. Upright objects have S = O.
+    front_W = X_WO.rotation().matrix()[:, 0]
+    if np.hypot(front_W[0], front_W[1]) < 1e-6:
+        raise ValueError("object.pose must keep the object's front (+x of its frame) off the vertical")
+    X_WS = RigidTransform(
+        RotationMatrix.MakeZRotation(np.arctan2(front_W[1], front_W[0])), X_WO.translation()
+    )
+    R_SO = (X_WS.inverse() @ X_WO).rotation().matrix()
+    corners_S = _box_corners(bbox["min"], bbox["max"]) @ R_SO.T
+    lower, upper = corners_S.min(axis=0), corners_S.max(axis=0)
+    bottom = lower[2] if not np.allclose(R_SO, np.eye(3), atol=1e-9) else 0.0
+    height += bottom
+    if height <= 1e-3:
+        return None
     # Cover the carcass footprint (handles stick out in front; keep the support behind them),
     # and stop at the hinge line of a door hinged along its bottom edge: opening, its front
     # edge swings down past the hinge's height, as over a table's edge (a support under it
     # held the door inside itself by up to 17 mm, and the contact pushed it shut).
     set_back = 0.02
     for joint in metadata.get("joints", []):
-        horizontal = joint.get("type") == "revolute" and abs(joint["axis"][2]) < 0.1
-        if horizontal and joint["origin"][2] - lower[2] < DROP_DOOR_HINGE_HEIGHT:
-            set_back = max(set_back, upper[0] - joint["origin"][0])
+        axis_S, origin_S = R_SO @ np.asarray(joint["axis"], float), R_SO @ np.asarray(joint["origin"], float)
+        horizontal = joint.get("type") == "revolute" and abs(axis_S[2]) < 0.1
+        if horizontal and origin_S[2] - lower[2] < DROP_DOOR_HINGE_HEIGHT:
+            set_back = max(set_back, upper[0] - origin_S[0])
     size = (upper[0] - lower[0] - set_back, upper[1] - lower[1], height)
-    center_O = np.array([(upper[0] + lower[0]) / 2 - set_back / 2, (upper[1] + lower[1]) / 2, -height / 2])
-    return StaticBox("object_support", X_WO @ RigidTransform(center_O), size, (0.55, 0.45, 0.35, 1.0))
+    center_S = np.array(
+        [(upper[0] + lower[0]) / 2 - set_back / 2, (upper[1] + lower[1]) / 2, bottom - height / 2]
+    )
+    return StaticBox("object_support", X_WS @ RigidTransform(center_S), size, (0.55, 0.45, 0.35, 1.0))
+
+
+def _box_corners(lower, upper) -> np.ndarray:
+    lower, upper = np.asarray(lower, float), np.asarray(upper, float)
+    return np.array(
+        [
+            [(lower, upper)[i][0], (lower, upper)[j][1], (lower, upper)[k][2]]
+            for i in (0, 1)
+            for j in (0, 1)
+            for k in (0, 1)
+        ]
+    )
 
 
 def _collision_ids(plant: MultibodyPlant, bodies) -> GeometrySet:

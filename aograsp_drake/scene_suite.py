@@ -41,6 +41,12 @@ MIN_BASE_CLEARANCE = 0.30
 # this high: a Panda on the floor 0.7 m in front reaches no handle much above it (a dishwasher
 # stands on the floor, a microwave on the table).
 MAX_TOP_HEIGHT = 0.85
+# The turned development family (`make-suite procedural --turned`): side-hinged doors of these
+# categories turned a quarter about their front axis, so that the hinge is on top (a lift-up
+# door, which gravity closes) or below (a drop-down door), as in the real-world-style
+# cabinet's hinge=up and hinge=down cells, which the plain development suite has no likeness of.
+TURNED_CATEGORIES = ("Microwave", "Safe")
+TURNED_HINGES = ("up", "down")
 
 
 @dc.dataclass
@@ -55,6 +61,7 @@ class SceneSpec:
     camera_translation: tuple
     camera_rpy_deg: tuple
     random_seed: int
+    object_roll_deg: float = 0.0  # about the object's front axis (x), before it is placed
 
 
 def _realworld_cells() -> list[tuple[str, str, list[str]]]:
@@ -88,6 +95,41 @@ def _procedural_cells(split: str, instances_per_category: int) -> list[tuple[str
     return cells
 
 
+def _turned_cells(split: str, instances_per_category: int) -> list[tuple[str, str, list[str]]]:
+    """A closed and an open cell per hinge placement, the turned categories' instances cycled."""
+    names = [
+        f"{category}:{seed}"
+        for seed in instance_seeds(split, instances_per_category)
+        for category in TURNED_CATEGORIES
+    ]
+    return [(state, f"hinge={hinge}", names) for state in ("closed", "open") for hinge in TURNED_HINGES]
+
+
+def _hinge_roll_deg(metadata: dict, cell: str) -> float:
+    """The quarter turn about x that puts the first vertical hinge on top (cell hinge=up) or
+    below (hinge=down); 0 for any other cell."""
+    if not cell.startswith("hinge="):
+        return 0.0
+    hinges = [j for j in metadata["joints"] if j["type"] == "revolute" and abs(j["axis"][2]) > 0.9]
+    if not hinges:
+        raise ValueError(f"{metadata.get('name', 'the object')} has no vertical hinge to turn")
+    centre_y = 0.5 * (metadata["bbox"]["min"][1] + metadata["bbox"]["max"][1])
+    side = 1.0 if hinges[0]["origin"][1] >= centre_y else -1.0  # about x, +90 deg takes +y up
+    return side * (90.0 if cell == "hinge=up" else -90.0)
+
+
+def _roll_x(deg: float) -> np.ndarray:
+    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def _turned_bbox(bbox: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """The axis-aligned box of a box's corners rotated by R (about the frame's origin)."""
+    corners = np.array([[bbox[i, 0], bbox[j, 1], bbox[k, 2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    turned = corners @ R.T
+    return np.array([turned.min(axis=0), turned.max(axis=0)])
+
+
 def _rpy_deg(R: np.ndarray) -> tuple:
     """Roll-pitch-yaw (deg, Drake's extrinsic x-y-z convention) of a rotation matrix."""
     pitch = math.asin(max(-1.0, min(1.0, -R[2, 0])))
@@ -100,12 +142,14 @@ def _table_height(metadata: dict) -> float:
     return TABLE_HEIGHT
 
 
-def _reachable_support_height(metadata: dict) -> float:
-    top = float(metadata["bbox"]["max"][2])
+def _reachable_support_height(metadata: dict, height: float | None = None) -> float:
+    top = float(metadata["bbox"]["max"][2]) if height is None else height
     return round(min(max(MAX_TOP_HEIGHT - top, 0.0), TABLE_HEIGHT), 3)
 
 
-def _scene_specs(cells, scenes_per_cell: int, seed: int, support_height=_table_height) -> list[SceneSpec]:
+def _scene_specs(
+    cells, scenes_per_cell: int, seed: int, support_height=_table_height, turned: bool = False
+) -> list[SceneSpec]:
     rng = np.random.default_rng(seed)
     specs = []
     for state, cell, names in cells:
@@ -114,11 +158,20 @@ def _scene_specs(cells, scenes_per_cell: int, seed: int, support_height=_table_h
             metadata = resolve_object(object_name).metadata
             joints = sample_open_joint_state(metadata, rng) if state == "open" else {}
             bbox_O = posed_bbox(metadata, joints)
+            closed_bbox_O = np.array([metadata["bbox"]["min"], metadata["bbox"]["max"]], float)
+            roll = _hinge_roll_deg(metadata, cell) if turned else 0.0
+            if roll:
+                # Boxes in the placed object's world-aligned axes; it stands centred in y on its
+                # lowest corner (its frame's origin no longer marks its bottom).
+                R = _roll_x(roll)
+                bbox_O, closed_bbox_O = _turned_bbox(bbox_O, R), _turned_bbox(closed_bbox_O, R)
+                low, high = closed_bbox_O[0], closed_bbox_O[1]
+                top = _reachable_support_height(metadata, float(high[2] - low[2]))
+                p_WO = np.array([0.0, -0.5 * (low[1] + high[1]), top - low[2]])
+            else:
+                p_WO = np.array([0.0, 0.0, support_height(metadata)])
             X_OC = sample_camera_pose(rng, bbox_O)
-            p_WO = np.array([0.0, 0.0, support_height(metadata)])
-            base_x = max(
-                float(metadata["bbox"]["max"][0]) + ROBOT_STANDOFF, bbox_O[1, 0] + MIN_BASE_CLEARANCE
-            )
+            base_x = max(float(closed_bbox_O[1, 0]) + ROBOT_STANDOFF, bbox_O[1, 0] + MIN_BASE_CLEARANCE)
             specs.append(
                 SceneSpec(
                     name=f"{state}_{cell.split('=')[1].lower()}_{i}",
@@ -131,6 +184,7 @@ def _scene_specs(cells, scenes_per_cell: int, seed: int, support_height=_table_h
                     camera_translation=tuple(round(float(v), 5) for v in (X_OC[:3, 3] + p_WO)),
                     camera_rpy_deg=_rpy_deg(X_OC[:3, :3]),
                     random_seed=int(rng.integers(2**31)),
+                    object_roll_deg=roll,
                 )
             )
     return specs
@@ -145,13 +199,12 @@ def procedural_scene_specs(
     split: str = "val",
     scenes_per_cell: int = PROCEDURAL_SCENES_PER_CELL,
     instances_per_category: int = PROCEDURAL_INSTANCES_PER_CATEGORY,
+    turned: bool = False,
 ) -> list[SceneSpec]:
-    return _scene_specs(
-        _procedural_cells(split, instances_per_category),
-        scenes_per_cell,
-        seed,
-        support_height=_reachable_support_height,
-    )
+    """The development suite, or with `turned` its family of side-hinged doors turned to
+    hinge on top and below (`TURNED_CATEGORIES`)."""
+    cells = (_turned_cells if turned else _procedural_cells)(split, instances_per_category)
+    return _scene_specs(cells, scenes_per_cell, seed, support_height=_reachable_support_height, turned=turned)
 
 
 def _vec(values) -> str:
@@ -165,11 +218,17 @@ def scene_yaml(spec: SceneSpec, suite: str = "realworld") -> str:
     joints = "".join(f"    {name}: {q:.6g}\n" for name, q in spec.joint_positions.items())
     return (
         f"# {SUITE_TITLES[suite]} scene {spec.name}: {spec.state} state, cell {spec.cell}.\n"
-        f"# Written by `python -m aograsp_drake.scenes make-suite {suite}`; edit the generator, not this file.\n"
+        f"# Written by `python -m aograsp_drake.scenes make-suite {suite}{' --turned' if spec.object_roll_deg else ''}`;"
+        " edit the generator, not this file.\n"
         f"random_seed: {spec.random_seed}\n"
         "object:\n"
         f"  name: {spec.object_name}\n"
         f"  pose:\n    translation: {_vec(spec.X_WO_translation)}\n"
+        + (
+            f"    rotation: !Rpy {{ deg: {_vec((spec.object_roll_deg, 0.0, 0.0))} }}\n"
+            if spec.object_roll_deg
+            else ""
+        )
         + (f"  joint_positions:\n{joints}" if joints else "")
         + "robot:\n"
         f"  base_pose:\n    translation: {_vec(spec.robot_base_translation)}\n"
@@ -193,9 +252,10 @@ def write_procedural_suite(
     split: str = "val",
     scenes_per_cell: int = PROCEDURAL_SCENES_PER_CELL,
     instances_per_category: int = PROCEDURAL_INSTANCES_PER_CATEGORY,
+    turned: bool = False,
 ) -> list[Path]:
     """Writes the procedural development suite's scene YAMLs and its `suite.csv`."""
-    specs = procedural_scene_specs(seed, split, scenes_per_cell, instances_per_category)
+    specs = procedural_scene_specs(seed, split, scenes_per_cell, instances_per_category, turned)
     return write_suite(out_dir, specs, "procedural")
 
 

@@ -272,6 +272,12 @@ def make_parser() -> argparse.ArgumentParser:
         default=PROCEDURAL_INSTANCES_PER_CATEGORY,
         help="procedural: instances per category (default %(default)s)",
     )
+    suite.add_argument(
+        "--turned",
+        action="store_true",
+        help="procedural: the family of side-hinged doors turned to hinge on top and below "
+        "(default --out scenarios/procedural_<split>_turned)",
+    )
     suite.set_defaults(func=cmd_make_suite)
     return parser
 
@@ -283,13 +289,14 @@ def cmd_make_suite(args) -> int:
         out = args.out or "scenarios/realworld"
         paths = write_realworld_suite(Path(out), seed=args.seed)
     else:
-        out = args.out or f"scenarios/procedural_{args.split}"
+        out = args.out or f"scenarios/procedural_{args.split}" + ("_turned" if args.turned else "")
         paths = write_procedural_suite(
             Path(out),
             seed=args.seed,
             split=args.split,
             scenes_per_cell=args.scenes_per_cell,
             instances_per_category=args.instances,
+            turned=args.turned,
         )
     print(f"wrote {len(paths)} scenes and suite.csv to {out}")
     return 0

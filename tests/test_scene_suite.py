@@ -28,6 +28,10 @@ DEV_SCENES = sorted(DEV_DIR.glob("*.yaml"))
 # The wider validation suite: the same generator, more instances and scenes per cell.
 WIDE_DEV_SCENES = sorted((REPO_ROOT / "scenarios" / "procedural_val_wide").glob("*.yaml"))
 WIDE_DEV_SIZES = dict(seed=7, scenes_per_cell=8, instances_per_category=4)
+# The turned family: side-hinged doors turned to hinge on top and below.
+TURNED_DIR = REPO_ROOT / "scenarios" / "procedural_val_turned"
+TURNED_SCENES = sorted(TURNED_DIR.glob("*.yaml"))
+TURNED_SIZES = dict(seed=0, scenes_per_cell=8, turned=True)
 
 
 def test_suite_has_the_papers_proportions():
@@ -46,8 +50,9 @@ def test_suite_has_the_papers_proportions():
         (write_realworld_suite, SCENES, dict(seed=0)),
         (write_procedural_suite, DEV_SCENES, dict(seed=0)),
         (write_procedural_suite, WIDE_DEV_SCENES, WIDE_DEV_SIZES),
+        (write_procedural_suite, TURNED_SCENES, TURNED_SIZES),
     ],
-    ids=["realworld", "procedural_val", "procedural_val_wide"],
+    ids=["realworld", "procedural_val", "procedural_val_wide", "procedural_val_turned"],
 )
 def test_committed_suite_is_what_the_generator_writes(tmp_path, write_suite, scenes, sizes):
     assert scenes
@@ -76,6 +81,46 @@ def test_development_suite_holds_held_out_instances_of_every_train_category():
         assert 0.0 <= height <= TABLE_HEIGHT and (top <= MAX_TOP_HEIGHT + 1e-3 or height == 0.0), path.name
 
 
+def test_turned_family_hinges_its_doors_on_top_and_below():
+    """Each scene's door hinge, turned with the object, lies along the top (hinge=up) or the
+    bottom (hinge=down) of the object as placed, horizontal; the object stands on its support."""
+    from aograsp_drake.plant_assembly import object_support_box
+
+    with open(TURNED_DIR / "suite.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == len(TURNED_SCENES) == 32
+    assert Counter((row["state"], row["cell"]) for row in rows) == {
+        (state, f"hinge={hinge}"): 8 for state in ("closed", "open") for hinge in ("up", "down")
+    }
+    assert {split_of_seed(int(row["object"].split(":")[1])) for row in rows} == {"val"}
+    for row in rows:
+        scenario = load_scenario(TURNED_DIR / f"{row['name']}.yaml")
+        metadata = resolve_object(row["object"]).metadata
+        X_WO = scenario.object.pose.GetDeterministicValue()
+        hinge = next(j for j in metadata["joints"] if j["type"] == "revolute" and abs(j["axis"][2]) > 0.9)
+        lo, hi = np.array(metadata["bbox"]["min"]), np.array(metadata["bbox"]["max"])
+        corners_W = np.array(
+            [
+                X_WO @ np.array([x, y, z])
+                for x in (lo[0], hi[0])
+                for y in (lo[1], hi[1])
+                for z in (lo[2], hi[2])
+            ]
+        )
+        bottom, top = corners_W[:, 2].min(), corners_W[:, 2].max()
+        p_W_hinge = X_WO @ np.asarray(hinge["origin"], float)
+        axis_W = X_WO.rotation() @ np.asarray(hinge["axis"], float)
+        assert abs(axis_W[2]) < 1e-6, row["name"]
+        fraction = (p_W_hinge[2] - bottom) / (top - bottom)
+        assert fraction > 0.8 if row["cell"] == "hinge=up" else fraction < 0.2, (row["name"], fraction)
+        assert top <= MAX_TOP_HEIGHT + 1e-3, row["name"]
+        support = object_support_box(X_WO, metadata)
+        support_top = support.X_WB.translation()[2] + support.size[2] / 2
+        assert (
+            abs(support_top - bottom) < 1e-6 and abs(support.X_WB.translation()[2] - support_top / 2) < 1e-6
+        )
+
+
 @pytest.mark.parametrize("path", SCENES + DEV_SCENES, ids=lambda p: f"{p.parent.name}/{p.stem}")
 def test_scene_renders_its_object_inside_the_frame(path):
     scenario = load_scenario(path)
@@ -96,6 +141,22 @@ def test_scene_renders_its_object_inside_the_frame(path):
     border = np.concatenate([mask[0], mask[-1], mask[:, 0], mask[:, -1]])
     assert border.mean() < 0.05, "the object is cut by the image border"
     assert np.all(np.isfinite(depth[mask]))
+
+
+@pytest.mark.parametrize("path", TURNED_SCENES, ids=lambda p: p.stem)
+def test_turned_scene_shows_its_object_inside_the_frame(path):
+    """As above, through the station's own camera: `render_images` stands the object upright
+    on a floor, which a turned object's camera sees from below."""
+    from aograsp_drake.plant_assembly import OBJECT, body_indices
+    from aograsp_drake.station import MakeStation
+
+    station = MakeStation(load_scenario(path))
+    context = station.CreateDefaultContext()
+    label = station.GetOutputPort("camera0.label_image").Eval(context).data[:, :, 0]
+    mask = np.isin(label, body_indices(station.GetSubsystemByName("plant"), OBJECT))
+    assert mask.mean() > 0.03, "the object covers almost none of the image"
+    border = np.concatenate([mask[0], mask[-1], mask[:, 0], mask[:, -1]])
+    assert border.mean() < 0.05, "the object is cut by the image border"
 
 
 def _object_penetrations(path) -> list[tuple[str, str]]:
@@ -125,10 +186,10 @@ def _object_penetrations(path) -> list[tuple[str, str]]:
 def test_open_parts_stand_clear_of_the_robot():
     """The robot's base stands MIN_BASE_CLEARANCE past the front of the object as posed, its
     open parts included, in every scene of both suites; so no open door starts inside the arm."""
-    for path in [*SCENES, *DEV_SCENES]:
+    for path in [*SCENES, *DEV_SCENES, *TURNED_SCENES]:
         scenario = load_scenario(path)
         metadata = resolve_object(scenario.object.name).metadata
-        bbox_O = posed_bbox(metadata, scenario.object.joint_positions)
+        bbox_O = posed_bbox(metadata, scenario.object.joint_positions)  # x is unchanged by a turn
         p_WO = scenario.object.pose.GetDeterministicValue().translation()
         base_x = scenario.robot.base_pose.GetDeterministicValue().translation()[0]
         assert base_x - (bbox_O[1, 0] + p_WO[0]) >= MIN_BASE_CLEARANCE - 1e-3, path.name
@@ -142,7 +203,7 @@ def test_no_open_part_starts_inside_the_robot_or_its_support():
     the 8 open toaster ovens started with the door 1–17 mm inside the table, which shut it."""
     overlapping = {
         path.name: pairs
-        for path in [*SCENES, *DEV_SCENES]
-        if path.name.startswith("open") and (pairs := _object_penetrations(path))
+        for path in [*SCENES, *DEV_SCENES, *TURNED_SCENES]
+        if (path.name.startswith("open") or path in TURNED_SCENES) and (pairs := _object_penetrations(path))
     }
     assert overlapping == {}

@@ -1,0 +1,17 @@
+# Procedural development suite scene closed_down_0: closed state, cell hinge=down.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --turned`; edit the generator, not this file.
+random_seed: 1511830743
+object:
+  name: Microwave:100000
+  pose:
+    translation: [0, 0.1418, 0.5805]
+    rotation: !Rpy { deg: [90, 0, 0] }
+robot:
+  base_pose:
+    translation: [0.974, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.23874, 0.48833, 0.96238]
+      rotation: !Rpy { deg: [-106.505, 0, 112.265] }

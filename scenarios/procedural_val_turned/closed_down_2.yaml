@@ -1,0 +1,17 @@
+# Procedural development suite scene closed_down_2: closed state, cell hinge=down.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --turned`; edit the generator, not this file.
+random_seed: 156652361
+object:
+  name: Microwave:100001
+  pose:
+    translation: [0, 0.1756, 0.5646]
+    rotation: !Rpy { deg: [90, 0, 0] }
+robot:
+  base_pose:
+    translation: [0.9836, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.33505, -0.54049, 0.93508]
+      rotation: !Rpy { deg: [-104.858, 0, 67.229] }

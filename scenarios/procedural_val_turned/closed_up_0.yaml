@@ -1,0 +1,17 @@
+# Procedural development suite scene closed_up_0: closed state, cell hinge=up.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --turned`; edit the generator, not this file.
+random_seed: 161576974
+object:
+  name: Microwave:100000
+  pose:
+    translation: [0, -0.1418, 0.5805]
+    rotation: !Rpy { deg: [-90, 0, 0] }
+robot:
+  base_pose:
+    translation: [0.974, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.00085, 0.28167, 0.80481]
+      rotation: !Rpy { deg: [-102.698, 0, 106.435] }

@@ -1,0 +1,17 @@
+# Procedural development suite scene closed_up_5: closed state, cell hinge=up.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --turned`; edit the generator, not this file.
+random_seed: 1162779116
+object:
+  name: Safe:100000
+  pose:
+    translation: [0, 0.1519, 0.50895]
+    rotation: !Rpy { deg: [90, 0, 0] }
+robot:
+  base_pose:
+    translation: [0.9291, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [0.91507, -0.40039, 0.75819]
+      rotation: !Rpy { deg: [-104.227, 0, 65.9654] }

@@ -1,0 +1,19 @@
+# Procedural development suite scene open_down_0: open state, cell hinge=down.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --turned`; edit the generator, not this file.
+random_seed: 915743487
+object:
+  name: Microwave:100000
+  pose:
+    translation: [0, 0.1418, 0.5805]
+    rotation: !Rpy { deg: [90, 0, 0] }
+  joint_positions:
+    door_0_hinge: 0.565693
+robot:
+  base_pose:
+    translation: [0.974, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.02362, 0.65506, 0.94288]
+      rotation: !Rpy { deg: [-109.235, 0, 126.226] }

@@ -1,0 +1,19 @@
+# Procedural development suite scene open_down_3: open state, cell hinge=down.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --turned`; edit the generator, not this file.
+random_seed: 1995236121
+object:
+  name: Safe:100001
+  pose:
+    translation: [0, -0.2358, 0.5616]
+    rotation: !Rpy { deg: [-90, 0, 0] }
+  joint_positions:
+    door_0_hinge: 1.69176
+robot:
+  base_pose:
+    translation: [0.9023, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [0.89763, -0.93128, 0.8314]
+      rotation: !Rpy { deg: [-103.443, 0, 38.0028] }

@@ -1,0 +1,19 @@
+# Procedural development suite scene open_down_5: open state, cell hinge=down.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --turned`; edit the generator, not this file.
+random_seed: 485050904
+object:
+  name: Safe:100000
+  pose:
+    translation: [0, -0.1519, 0.50895]
+    rotation: !Rpy { deg: [-90, 0, 0] }
+  joint_positions:
+    door_0_hinge: 0.691319
+robot:
+  base_pose:
+    translation: [0.9291, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.41837, 0.24282, 0.88535]
+      rotation: !Rpy { deg: [-105.541, 0, 100.335] }

@@ -1,0 +1,19 @@
+# Procedural development suite scene open_up_3: open state, cell hinge=up.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --turned`; edit the generator, not this file.
+random_seed: 945702738
+object:
+  name: Safe:100001
+  pose:
+    translation: [0, 0.2358, 0.5616]
+    rotation: !Rpy { deg: [90, 0, 0] }
+  joint_positions:
+    door_0_hinge: 1.08531
+robot:
+  base_pose:
+    translation: [0.9023, 0, 0]
+    rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
+cameras:
+  camera0:
+    X_PB:
+      translation: [1.57649, -0.22428, 0.97946]
+      rotation: !Rpy { deg: [-106.202, 0, 81.0274] }
