@@ -67,6 +67,25 @@ def test_a_lifted_door_stays_where_it_is_left(hinge_friction):
         assert drift < -0.2
 
 
+@pytest.mark.parametrize(
+    "path", sorted((REPO_ROOT / "scenarios" / "procedural_val_turned").glob("*.yaml")), ids=lambda p: p.stem
+)
+def test_a_turned_door_stays_where_it_is_left(path):
+    """The turned development family's doors (hinged on top or below, no counterbalance spring),
+    the arm holding still for 2 s: each stays within 0.025 rad, closed or open (the friction's
+    creep, (resting torque) / HINGE_FRICTION_DAMPING: measured at most 0.018 rad, a heavy safe
+    door; a move of the 10° that scores takes it over 15 s)."""
+    scenario = load_scenario(path)
+    diagram = MakeEpisodeDiagram(scenario, hold_still=True)
+    simulator = Simulator(diagram)
+    plant = diagram.GetSubsystemByName("station").GetSubsystemByName("plant")
+    context = plant.GetMyContextFromRoot(simulator.get_mutable_context())
+    instance = plant.GetModelInstanceByName(OBJECT)
+    start = plant.GetPositions(context, instance).copy()
+    simulator.AdvanceTo(2.0)
+    assert abs(plant.GetPositions(context, instance) - start).max() < 0.025
+
+
 @pytest.mark.parametrize("value", ["-1", ".nan", ".inf"])
 def test_a_bad_hinge_friction_names_the_field(value):
     with pytest.raises(ScenarioError, match="object.hinge_friction: must be >= 0 and finite"):
