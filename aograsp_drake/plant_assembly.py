@@ -39,6 +39,7 @@ from pydrake.multibody.tree import FixedOffsetFrame, ModelInstanceIndex, Multibo
 from aograsp_drake import gripper_model
 from aograsp_drake.gripper_geometry import FLANGE_TO_TCP
 from aograsp_drake.objects import ObjectFiles
+from aograsp_drake.objects.viewpoints import box_corners
 from aograsp_drake.paths import PACKAGE_XML
 from aograsp_drake.robot_models import (
     FLANGE_TO_GRIPPER_YAW,
@@ -304,7 +305,7 @@ def object_support_box(X_WO: RigidTransform, metadata: dict) -> StaticBox | None
         RotationMatrix.MakeZRotation(np.arctan2(front_W[1], front_W[0])), X_WO.translation()
     )
     R_SO = (X_WS.inverse() @ X_WO).rotation().matrix()
-    corners_S = _box_corners(bbox["min"], bbox["max"]) @ R_SO.T
+    corners_S = box_corners([bbox["min"], bbox["max"]]) @ R_SO.T
     lower, upper = corners_S.min(axis=0), corners_S.max(axis=0)
     bottom = lower[2] if not np.allclose(R_SO, np.eye(3), atol=1e-9) else 0.0
     height += bottom
@@ -325,18 +326,6 @@ def object_support_box(X_WO: RigidTransform, metadata: dict) -> StaticBox | None
         [(upper[0] + lower[0]) / 2 - set_back / 2, (upper[1] + lower[1]) / 2, bottom - height / 2]
     )
     return StaticBox("object_support", X_WS @ RigidTransform(center_S), size, (0.55, 0.45, 0.35, 1.0))
-
-
-def _box_corners(lower, upper) -> np.ndarray:
-    lower, upper = np.asarray(lower, float), np.asarray(upper, float)
-    return np.array(
-        [
-            [(lower, upper)[i][0], (lower, upper)[j][1], (lower, upper)[k][2]]
-            for i in (0, 1)
-            for j in (0, 1)
-            for k in (0, 1)
-        ]
-    )
 
 
 def _collision_ids(plant: MultibodyPlant, bodies) -> GeometrySet:

@@ -23,7 +23,12 @@ import numpy as np
 
 from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, instance_seeds
 from aograsp_drake.objects import resolve_object
-from aograsp_drake.objects.viewpoints import posed_bbox, sample_camera_pose, sample_open_joint_state
+from aograsp_drake.objects.viewpoints import (
+    box_corners,
+    posed_bbox,
+    sample_camera_pose,
+    sample_open_joint_state,
+)
 
 SCENES_PER_CELL = 8
 HANDLES = ("cylindrical", "lshaped", "smooth_hold", "textured_hold")
@@ -125,8 +130,7 @@ def _roll_x(deg: float) -> np.ndarray:
 
 def _turned_bbox(bbox: np.ndarray, R: np.ndarray) -> np.ndarray:
     """The axis-aligned box of a box's corners rotated by R (about the frame's origin)."""
-    corners = np.array([[bbox[i, 0], bbox[j, 1], bbox[k, 2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
-    turned = corners @ R.T
+    turned = box_corners(bbox) @ R.T
     return np.array([turned.min(axis=0), turned.max(axis=0)])
 
 
@@ -216,10 +220,10 @@ SUITE_TITLES = {"realworld": "Real-world-style suite", "procedural": "Procedural
 
 def scene_yaml(spec: SceneSpec, suite: str = "realworld") -> str:
     joints = "".join(f"    {name}: {q:.6g}\n" for name, q in spec.joint_positions.items())
+    command = suite + (" --turned" if spec.object_roll_deg else "")
     return (
         f"# {SUITE_TITLES[suite]} scene {spec.name}: {spec.state} state, cell {spec.cell}.\n"
-        f"# Written by `python -m aograsp_drake.scenes make-suite {suite}{' --turned' if spec.object_roll_deg else ''}`;"
-        " edit the generator, not this file.\n"
+        f"# Written by `python -m aograsp_drake.scenes make-suite {command}`; edit the generator, not this file.\n"
         f"random_seed: {spec.random_seed}\n"
         "object:\n"
         f"  name: {spec.object_name}\n"

@@ -76,7 +76,8 @@ def sample_camera_pose(
     return look_at(centre + distance * direction, centre)
 
 
-def _corners(bbox) -> np.ndarray:
+def box_corners(bbox) -> np.ndarray:
+    """The 8 corners (8, 3) of an axis-aligned box [[min xyz], [max xyz]]."""
     bbox = np.asarray(bbox, float)
     return np.array([[bbox[i, 0], bbox[j, 1], bbox[k, 2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
 
@@ -89,13 +90,13 @@ def posed_bbox(metadata: dict, joint_state: dict | None = None) -> np.ndarray:
     if not joint_state:
         return bbox
     joints = {j["name"]: j for j in metadata["joints"]}
-    points = [_corners(bbox)]
+    points = [box_corners(bbox)]
     for part in metadata["parts"]:
         q = joint_state.get(part["joint"], 0.0)
         if not q or "bbox" not in part:
             continue
         joint = joints[part["joint"]]
-        corners = _corners([part["bbox"]["min"], part["bbox"]["max"]])
+        corners = box_corners([part["bbox"]["min"], part["bbox"]["max"]])
         axis, origin = np.asarray(joint["axis"], float), np.asarray(joint["origin"], float)
         if joint["type"] == "prismatic":
             points.append(corners + q * axis)
