@@ -10,6 +10,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from test_motion_planning import BLOCK, Q_GOAL, Q_START, VOXEL
+from test_planning_world import _body_point_W
 
 from aograsp_drake.planning_world import PlanningWorld
 from aograsp_drake.plant_assembly import MakeArmControllerPlant
@@ -18,6 +19,9 @@ from aograsp_drake.station import resolve_scenario_object
 from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
 from aograsp_drake.vocabulary import Outcome, SkipReason
+
+# On the left pad's face, in the finger's frame.
+PAD_POINT = (0.0, 0.004, 0.0)
 
 
 @pytest.fixture(scope="module")
@@ -99,13 +103,6 @@ def test_a_measured_posture_a_hair_past_a_joint_limit_still_plans(planner_and_wo
     assert plan.phase == Phase.PREGRASP, plan.skipped
 
 
-def _finger_point_W(world, q, p_FQ=(0.0, 0.004, 0.0)):
-    plant = world.plant
-    context = plant.CreateDefaultContext()
-    plant.SetPositions(context, world.full_positions(q))
-    return plant.EvalBodyPoseInWorld(context, plant.GetBodyByName("left_finger")) @ np.asarray(p_FQ)
-
-
 def test_the_fingers_may_touch_the_seen_scene_at_the_grasp_not_on_the_way_to_the_pre_grasp(planner_and_world):
     """A seen cube where a pad is at the grasp is the part being grasped; one that a fingertip
     would sweep through on the way to the pre-grasp is something to go around."""
@@ -114,12 +111,14 @@ def test_the_fingers_may_touch_the_seen_scene_at_the_grasp_not_on_the_way_to_the
     X_WG = planner._fk(Q_START) @ RigidTransform([0.0, 0.0, 0.05])
     q_pregrasp = planner.solve_ik(X_WG @ RigidTransform([0.0, 0.0, -standoff]), Q_START)
     q_grasp = planner.solve_ik(X_WG, q_pregrasp)
-    at_grasp = _perceive(planner, [_proposal(X_WG)], voxels_W=_finger_point_W(world, q_grasp)[None])
+    at_grasp = _perceive(
+        planner, [_proposal(X_WG)], voxels_W=_body_point_W(world, q_grasp, "left_finger", PAD_POINT)[None]
+    )
     assert at_grasp.phase == Phase.PREGRASP and at_grasp.skipped == [], at_grasp.skipped
     # The hand swung 0.5 rad about the base: only a fingertip crosses the cube halfway back
     # (3 voxels wide: a fingertip moves about 2 cm per edge check step of joint 1).
     q_now = Q_START + np.array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
-    fingertip_W = _finger_point_W(world, 0.5 * (q_now + q_pregrasp), (0.0, 0.004, 0.02))
+    fingertip_W = _body_point_W(world, 0.5 * (q_now + q_pregrasp), "left_finger", (0.0, 0.004, 0.02))
     offsets = VOXEL * np.stack(np.meshgrid(*3 * [np.arange(-1, 2)], indexing="ij"), -1).reshape(-1, 3)
     swept = _perceive(planner, [_proposal(X_WG)], q_now, voxels_W=fingertip_W + offsets)
     assert swept.phase == Phase.PREGRASP and swept.skipped == [], swept.skipped

@@ -10,7 +10,7 @@ from conftest import REPO_ROOT
 
 from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, split_of_seed
 from aograsp_drake.objects import resolve_object
-from aograsp_drake.objects.viewpoints import posed_bbox
+from aograsp_drake.objects.viewpoints import box_corners, posed_bbox
 from aograsp_drake.scenario import load_scenario
 from aograsp_drake.scene_suite import (
     MAX_TOP_HEIGHT,
@@ -98,14 +98,9 @@ def test_turned_family_hinges_its_doors_on_top_and_below():
         metadata = resolve_object(row["object"]).metadata
         X_WO = scenario.object.pose.GetDeterministicValue()
         hinge = next(j for j in metadata["joints"] if j["type"] == "revolute" and abs(j["axis"][2]) > 0.9)
-        lo, hi = np.array(metadata["bbox"]["min"]), np.array(metadata["bbox"]["max"])
-        corners_W = np.array(
-            [
-                X_WO @ np.array([x, y, z])
-                for x in (lo[0], hi[0])
-                for y in (lo[1], hi[1])
-                for z in (lo[2], hi[2])
-            ]
+        corners_W = (
+            box_corners([metadata["bbox"]["min"], metadata["bbox"]["max"]]) @ X_WO.rotation().matrix().T
+            + X_WO.translation()
         )
         bottom, top = corners_W[:, 2].min(), corners_W[:, 2].max()
         p_W_hinge = X_WO @ np.asarray(hinge["origin"], float)
@@ -119,6 +114,12 @@ def test_turned_family_hinges_its_doors_on_top_and_below():
         assert (
             abs(support_top - bottom) < 1e-6 and abs(support.X_WB.translation()[2] - support_top / 2) < 1e-6
         )
+
+
+def _assert_inside_frame(mask: np.ndarray) -> None:
+    assert mask.mean() > 0.03, "the object covers almost none of the image"
+    border = np.concatenate([mask[0], mask[-1], mask[:, 0], mask[:, -1]])
+    assert border.mean() < 0.05, "the object is cut by the image border"
 
 
 @pytest.mark.parametrize("path", SCENES + DEV_SCENES, ids=lambda p: f"{p.parent.name}/{p.stem}")
@@ -137,9 +138,7 @@ def test_scene_renders_its_object_inside_the_frame(path):
         height=120,
         fov_y=fov_y,
     )
-    assert mask.mean() > 0.03, "the object covers almost none of the image"
-    border = np.concatenate([mask[0], mask[-1], mask[:, 0], mask[:, -1]])
-    assert border.mean() < 0.05, "the object is cut by the image border"
+    _assert_inside_frame(mask)
     assert np.all(np.isfinite(depth[mask]))
 
 
@@ -154,9 +153,7 @@ def test_turned_scene_shows_its_object_inside_the_frame(path):
     context = station.CreateDefaultContext()
     label = station.GetOutputPort("camera0.label_image").Eval(context).data[:, :, 0]
     mask = np.isin(label, body_indices(station.GetSubsystemByName("plant"), OBJECT))
-    assert mask.mean() > 0.03, "the object covers almost none of the image"
-    border = np.concatenate([mask[0], mask[-1], mask[:, 0], mask[:, -1]])
-    assert border.mean() < 0.05, "the object is cut by the image border"
+    _assert_inside_frame(mask)
 
 
 def _object_penetrations(path) -> list[tuple[str, str]]:
