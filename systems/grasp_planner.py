@@ -21,7 +21,9 @@ Phases (as in the paper's real-robot procedure):
               `follow_time_constant` > 0 the direction turns toward the hand's measured velocity,
               i.e. where the grasped part gives way (a door's arc, a drawer's rail); with
               `probe_in_plane`, a part that does not give way along it is pulled along the
-              directions in the plane of its surface in turn (a sliding door)
+              directions in the plane of its surface in turn (a sliding door), the planned
+              direction keeping a feed-forward force meanwhile (what it held up stays up), until
+              the hand moves along one
     RELEASE   open the gripper
     RETREAT   (a failed attempt with attempts left) back out along the approach, gripper open
     RETURN    joint-space minimum-jerk move home, out of the camera's view, then PERCEIVE again
@@ -127,6 +129,14 @@ class PlannerParams:
     # min_pull_progress; the time spent on directions that did not give is added to the pull.
     probe_in_plane: bool = True
     probe_time: float = 0.5
+    # While a probe pulls across, the planned direction keeps this much force (N, feed-forward;
+    # 40 = the planned pull's at a standstill, pull_damping x pull_speed): a lift-up door that
+    # the planned pull held up does not fall shut under the probes. 0: the probe alone.
+    probe_hold_force: float = 40.0
+    # A direction settles only when the hand moved min_pull_progress within this cosine of it
+    # (then the pull goes where the hand went): a part giving way across it (a door falling shut
+    # under its weight) is not opening along it.
+    probe_min_alignment: float = 0.5
     release_time: float = 0.5
     # Attempts per episode; after a failed one the arm backs out, goes home and perceives again.
     max_attempts: int = 1
@@ -481,15 +491,23 @@ class GraspPlanner(LeafSystem):
         return turned / norm if norm > 1e-9 else direction_G
 
     def _probe_if_stuck(self, plan: PlanState, q: np.ndarray, t: float) -> None:
-        """At the end of each probe window: settle on the direction if it moved the hand, else
-        pull along the next in-plane direction (or, with none left, mark the pull stuck)."""
+        """At the end of each probe window: settle on the direction if the hand moved along it
+        (a probe: on the way the hand went), else pull along the next in-plane direction (or,
+        with none left, mark the pull stuck)."""
         p = self._params
         window = p.pull_probe_time if plan.probes == 0 else p.probe_time
         if t - plan.probe_start < window:
             return
-        p_WG = self._fk(q).translation()
-        if np.linalg.norm(p_WG - plan.p_WG_probe_start) >= p.min_pull_progress:
+        X_WG = self._fk(q)
+        p_WG = X_WG.translation()
+        moved_W = p_WG - plan.p_WG_probe_start
+        moved = float(np.linalg.norm(moved_W))
+        pulled_W = X_WG.rotation() @ plan.pull_direction_G
+        alignment = moved_W @ pulled_W / max(moved * np.linalg.norm(pulled_W), 1e-9)
+        if moved >= p.min_pull_progress and alignment >= p.probe_min_alignment:
             plan.probe_start = -1.0
+            if plan.probes > 0:
+                plan.pull_direction_G = X_WG.rotation().inverse() @ (moved_W / moved)
             return
         plan.probe_time_spent += window
         directions_G = in_plane_directions_G(plan.direction_G)
@@ -733,6 +751,15 @@ class GraspPlanner(LeafSystem):
         weights = np.abs(direction_G) / max(np.linalg.norm(direction_G), 1e-9)
         damping_G[3:] += (p.pull_damping - p.compliant_damping) * weights
         V_WD = np.concatenate([np.zeros(3), speed * direction_W])
+        wrench_G = np.zeros(6)
+        if pulling and plan.probes > 0 and plan.probe_start >= 0:  # probing across: hold
+            planned_G = np.asarray(plan.direction_G, float)
+            wrench_G[3:] = p.probe_hold_force * planned_G / np.linalg.norm(planned_G)
         return TaskSpaceCommand(
-            X_WD=X_WG, V_WD=V_WD, stiffness_G=np.zeros(6), damping_G=damping_G, posture=q_now
+            X_WD=X_WG,
+            V_WD=V_WD,
+            stiffness_G=np.zeros(6),
+            damping_G=damping_G,
+            wrench_G=wrench_G,
+            posture=q_now,
         )

@@ -1,5 +1,10 @@
 """A sliding door (its part moves along its own face): pulling along the surface normal, as the
-proposal plans, does not move it; probing the directions in the plane of its surface does."""
+proposal plans, does not move it; probing the directions in the plane of its surface does. And
+the probes' rules, on the planner alone: the planned direction keeps its force while a probe
+pulls across (a lift-up door it held up must not fall shut), and a direction settles only on
+motion along it."""
+
+import dataclasses as dc
 
 import numpy as np
 import pytest
@@ -7,8 +12,9 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
+from aograsp_drake.plant_assembly import MakeArmControllerPlant
 from aograsp_drake.scenario import Scenario
-from aograsp_drake.systems.grasp_planner import Phase, in_plane_directions_G
+from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase, PlanState, in_plane_directions_G
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
 from tests.conftest import own_object_scenario
 
@@ -114,3 +120,92 @@ def test_probe_directions_for_a_face_pull_are_the_pads_axes():
     directions = in_plane_directions_G(np.array([0.0, 0.0, -1.0]))
     assert np.allclose(directions[0], [0.0, 1.0, 0.0]) and np.allclose(directions[1], [0.0, -1.0, 0.0])
     assert np.allclose(np.abs(directions[2]), [1.0, 0.0, 0.0])
+
+
+# ---- the planner alone, pulling: its inputs fixed, the hand held still ----------------------
+
+PLANNED_G = np.array([0.0, 0.0, -1.0])  # back along the approach
+
+
+@pytest.fixture(scope="module")
+def pulling_planner():
+    scenario = Scenario()
+    params = dc.replace(scenario.planner, cloud_obstacles=False)
+    home = np.asarray(scenario.robot.initial_positions, float)
+    return GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, params), home
+
+
+def _pulling_context(planner, q, probes=0, moved_W=np.zeros(3)):
+    """The planner at the start of a pull (probes = 0), or of probe `probes` (its direction from
+    in_plane_directions_G) with the hand `moved_W` from where that probe started."""
+    context = planner.CreateDefaultContext()
+    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([q, np.zeros(7)]))
+    planner.GetInputPort("gripper.state").FixValue(context, np.zeros(4))  # the pads wide open
+    X_WG = planner._fk(q)
+    pull_G = PLANNED_G if probes == 0 else in_plane_directions_G(PLANNED_G)[probes - 1]
+    plan = PlanState(
+        phase=Phase.ACTUATE,
+        X_WG=X_WG,
+        q_grasp=np.array(q),
+        direction_G=PLANNED_G,
+        pull_direction_G=pull_G,
+        actuation_start=0.0,
+        p_WG_actuation_start=X_WG.translation(),
+        probes=probes,
+        probe_start=0.0,
+        p_WG_probe_start=X_WG.translation() - np.asarray(moved_W, float),
+    )
+    context.SetAbstractState(0, plan)
+    return context
+
+
+def _command(planner, context):
+    return planner.GetOutputPort("command").Eval(context)
+
+
+def test_while_a_probe_pulls_across_the_planned_direction_keeps_its_force(pulling_planner):
+    planner, q = pulling_planner
+    p = planner.params()
+    assert p.probe_hold_force > 0.0
+    context = _pulling_context(planner, q)
+    simulator = Simulator(planner, context)
+    # The planned pull alone (a velocity servo along it, no feed-forward force) ...
+    simulator.AdvanceTo(0.5 * p.pull_probe_time)
+    assert np.allclose(_command(planner, context).wrench_G, 0.0)
+    # ... has not moved the (still) hand after pull_probe_time: the first probe pulls across,
+    # and the planned direction keeps probe_hold_force as a feed-forward force.
+    simulator.AdvanceTo(p.pull_probe_time + 0.05)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    assert plan.probes == 1
+    command = _command(planner, context)
+    np.testing.assert_allclose(command.wrench_G[3:], p.probe_hold_force * PLANNED_G, atol=1e-9)
+    np.testing.assert_allclose(command.wrench_G[:3], 0.0)
+    servo_W = command.V_WD[3:] / np.linalg.norm(command.V_WD[3:])
+    probe_W = plan.X_WG.rotation() @ in_plane_directions_G(PLANNED_G)[0]
+    np.testing.assert_allclose(servo_W, probe_W, atol=1e-6)
+    # When no direction gives, the pull goes back to the planned one, and the hold ends.
+    simulator.AdvanceTo(p.pull_probe_time + 4 * p.probe_time + 0.05)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    assert plan.pull_stuck
+    assert np.allclose(_command(planner, context).wrench_G, 0.0)
+
+
+@pytest.mark.parametrize("along_probe", [True, False], ids=["moved_along_it", "moved_across_it"])
+def test_a_probe_settles_only_when_the_hand_moved_along_it(pulling_planner, along_probe):
+    planner, q = pulling_planner
+    p = planner.params()
+    R_WG = planner._fk(q).rotation()
+    probe_W = R_WG @ in_plane_directions_G(PLANNED_G)[0]
+    # Across: along the planned pull's axis, as a lift-up door falling shut under its weight
+    # carries the hand (the old rule took any 2 cm of motion).
+    across_W = R_WG @ PLANNED_G
+    moved_W = 1.5 * p.min_pull_progress * (probe_W if along_probe else across_W)
+    context = _pulling_context(planner, q, probes=1, moved_W=moved_W)
+    Simulator(planner, context).AdvanceTo(p.probe_time + 0.05)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    if along_probe:
+        assert plan.probes == 1 and plan.probe_start < 0.0  # settled on it
+        np.testing.assert_allclose(R_WG @ plan.pull_direction_G, probe_W, atol=0.05)
+    else:
+        assert plan.probes == 2 and plan.probe_start > 0.0  # the next probe is under way
+        np.testing.assert_allclose(plan.pull_direction_G, in_plane_directions_G(PLANNED_G)[1], atol=1e-9)
