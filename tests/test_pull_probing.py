@@ -4,12 +4,11 @@ the probes' rules, on the planner alone: the planned direction keeps its force w
 pulls across (a lift-up door it held up must not fall shut), and a direction settles only on
 motion along it."""
 
-import dataclasses as dc
-
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.analysis import Simulator
+from test_grasp_planner import ALONE, _fixed_inputs
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
 from aograsp_drake.plant_assembly import MakeArmControllerPlant
@@ -130,17 +129,14 @@ PLANNED_G = np.array([0.0, 0.0, -1.0])  # back along the approach
 @pytest.fixture(scope="module")
 def pulling_planner():
     scenario = Scenario()
-    params = dc.replace(scenario.planner, cloud_obstacles=False)
     home = np.asarray(scenario.robot.initial_positions, float)
-    return GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, params), home
+    return GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, ALONE), home
 
 
 def _pulling_context(planner, q, probes=0, moved_W=np.zeros(3)):
     """The planner at the start of a pull (probes = 0), or of probe `probes` (its direction from
     in_plane_directions_G) with the hand `moved_W` from where that probe started."""
-    context = planner.CreateDefaultContext()
-    planner.GetInputPort("panda.state").FixValue(context, np.concatenate([q, np.zeros(7)]))
-    planner.GetInputPort("gripper.state").FixValue(context, np.zeros(4))  # the pads wide open
+    context = _fixed_inputs(planner, [], [], q)
     X_WG = planner._fk(q)
     pull_G = PLANNED_G if probes == 0 else in_plane_directions_G(PLANNED_G)[probes - 1]
     plan = PlanState(
