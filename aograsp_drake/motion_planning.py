@@ -5,7 +5,11 @@ else runs OMPL's RRT-Connect in the 7-D joint box (states checked by `world.conf
 motions by `world.edge_free`: Drake's own dense check in C++, every `edge_step_size`), then
 shortens the path by random shortcuts that are themselves edge-checked. A query that cannot be
 solved returns a reason string, never raises: `start_in_collision`, `goal_in_collision`,
-`planning_timeout`.
+`planning_timeout`. A start that the perceived scene occupies (the arm stands where the camera's
+voxels and the occupied depth behind them say the object is, as an open door's underside does
+next to the hand at home) can be left along an unchecked first edge to the nearest free posture
+within `start_escape_radius`, as MoveIt's start-state fixing does: the arm is there, so the
+scene is wrong there, not the arm.
 
 `time_parameterize` times the waypoints with a synchronised trapezoidal velocity profile per
 segment (rest at each waypoint), within per-joint velocity and acceleration limits. Not Toppra:
@@ -70,6 +74,7 @@ def plan_joint_path(
     seed: int = 0,
     shortcut_iterations: int = 100,
     num_searches: int = 3,
+    start_escape_radius: float = 0.0,
 ) -> JointPath | str:
     """A collision-free path from `q_start` to `q_goal`, or the reason there is none.
 
@@ -79,6 +84,9 @@ def plan_joint_path(
     about 0.1 s. Each found path gets `shortcut_iterations` random shortcuts. `seed` drives the
     shortcuts and OMPL's sampler: the same query with the same seed gives the same path,
     whatever the process planned before (unless `timeout_s` cuts the searches short).
+    With `start_escape_radius` > 0 (rad per joint), a start in collision is left along an
+    unchecked edge to the nearest free posture sampled within that box, and the path is planned
+    from there (`escape_start`); waypoints[0] is still `q_start`.
     Non-finite or out-of-limit ends are a ValueError: the caller's bug, not a planning outcome.
     """
     if not (timeout_s > 0 and np.isfinite(timeout_s)):
@@ -86,13 +94,44 @@ def plan_joint_path(
     t0 = time.perf_counter()
     q_start = _checked_q(world, q_start, "q_start")
     q_goal = _checked_q(world, q_goal, "q_goal")
+    rng = np.random.default_rng(seed)
+    escaped_from = None
     if not world.config_free(q_start):
-        return START_IN_COLLISION
+        q_free = escape_start(world, q_start, start_escape_radius, rng) if start_escape_radius > 0 else None
+        if q_free is None:
+            return START_IN_COLLISION
+        escaped_from, q_start = q_start, q_free
     if not world.config_free(q_goal):
         return GOAL_IN_COLLISION
+    path = _plan_from_free_start(
+        world, q_start, q_goal, timeout_s, t0, rng, seed, shortcut_iterations, num_searches
+    )
+    if isinstance(path, JointPath) and escaped_from is not None:
+        path.waypoints = np.vstack([escaped_from, path.waypoints])
+    return path
+
+
+def escape_start(
+    world: PlanningWorld, q_start: np.ndarray, radius: float, rng: np.random.Generator, samples: int = 32
+) -> np.ndarray | None:
+    """The free posture nearest to `q_start` among `samples` random ones in each of four boxes
+    growing to ±`radius` per joint (within the joint limits), or None if none is free."""
+    for half_width in radius * np.arange(1, 5) / 4:
+        qs = q_start + rng.uniform(-half_width, half_width, (samples, NUM_ARM_JOINTS))
+        qs = np.clip(qs, world.q_lower, world.q_upper)
+        free = np.flatnonzero(world.configs_free(qs))
+        if free.size:
+            nearest = free[np.argmin(np.linalg.norm(qs[free] - q_start, axis=1))]
+            return qs[nearest]
+    return None
+
+
+def _plan_from_free_start(
+    world, q_start, q_goal, timeout_s, t0, rng, seed, shortcut_iterations, num_searches
+):
+    """`plan_joint_path` once both ends are free: the straight segment, else the searches."""
     if world.edge_free(q_start, q_goal):
         return JointPath(np.stack([q_start, q_goal]), "straight", time.perf_counter() - t0, 2)
-    rng = np.random.default_rng(seed)
     best = None
     for search in range(max(int(num_searches), 1)):
         remaining = timeout_s - (time.perf_counter() - t0)

@@ -152,6 +152,10 @@ class PlannerParams:
     voxel_size: float = 0.015
     occupied_depth: float = 0.05
     planning_timeout: float = 1.0
+    # A start posture that the perceived scene occupies (an open door's voxels at the hand) is
+    # left to the nearest free posture within this many rad per joint before the path search;
+    # 0: such a start has no path.
+    start_escape_radius: float = 0.2
     path_speed_fraction: float = 0.3
     ik_position_tolerance: float = 0.001  # m per axis
     ik_orientation_tolerance_deg: float = 2.0
@@ -362,7 +366,13 @@ class GraspPlanner(LeafSystem):
                 # The measured posture can sit a hair outside a joint limit (a limit pressed, a push).
                 q_from = np.clip(q_now, world.q_lower, world.q_upper)
                 with world.fingers_kept_clear():
-                    path = plan_joint_path(world, q_from, q_pregrasp, timeout_s=self._params.planning_timeout)
+                    path = plan_joint_path(
+                        world,
+                        q_from,
+                        q_pregrasp,
+                        timeout_s=self._params.planning_timeout,
+                        start_escape_radius=self._params.start_escape_radius,
+                    )
                 if isinstance(path, str):
                     reason = (
                         SkipReason.PLANNING_TIMEOUT

@@ -81,6 +81,27 @@ def test_impossible_queries_return_their_reason(world):
     assert plan_joint_path(world, Q_START, Q_GOAL, timeout_s=1e-4) == PLANNING_TIMEOUT
 
 
+def test_a_start_that_grazes_the_voxels_is_left_by_the_nearest_free_posture(world):
+    """The arm at home under an open door's voxels: the camera's scene, not the arm, is wrong."""
+    along = [Q_START + s * (Q_GOAL - Q_START) for s in np.linspace(0.0, 0.5, 51)]
+    q_grazing = along[int(np.argmin(world.configs_free(along)))]  # the first posture that touches
+    assert not world.config_free(q_grazing)
+    assert plan_joint_path(world, q_grazing, Q_GOAL, timeout_s=5.0) == START_IN_COLLISION
+    path = plan_joint_path(world, q_grazing, Q_GOAL, timeout_s=5.0, start_escape_radius=0.2)
+    assert isinstance(path, JointPath), path
+    np.testing.assert_array_equal(path.waypoints[0], q_grazing)
+    np.testing.assert_array_equal(path.waypoints[-1], Q_GOAL)
+    q_escaped = path.waypoints[1]
+    assert world.config_free(q_escaped) and np.max(np.abs(q_escaped - q_grazing)) <= 0.2
+    assert all(world.edge_free(a, b) for a, b in zip(path.waypoints[1:-1], path.waypoints[2:]))
+    # The hand deep inside the block is no graze: no free posture that near.
+    q_in_block = np.array([0.0, 0.2, 0.0, -1.6, 0.0, 1.8, 0.785])
+    assert (
+        plan_joint_path(world, q_in_block, Q_GOAL, timeout_s=0.01, start_escape_radius=0.2)
+        == START_IN_COLLISION
+    )
+
+
 def test_bad_input_is_a_one_line_error(world):
     with pytest.raises(ValueError, match="q_goal must be finite"):
         plan_joint_path(world, Q_START, np.full(7, np.inf))
