@@ -765,6 +765,10 @@ class GraspPlanner(LeafSystem):
         if pulling and plan.probes > 0 and plan.probe_start >= 0:  # probing across: hold
             planned_G = np.asarray(plan.direction_G, float)
             wrench_G[3:] = p.probe_hold_force * planned_G / np.linalg.norm(planned_G)
+            # Only what holds a part up, never its downward part: a lid whose planned pull
+            # points out and down would be pressed shut against the probe lifting it.
+            up_G = X_WG.rotation().inverse() @ np.array([0.0, 0.0, 1.0])
+            wrench_G[3:] -= min(0.0, float(wrench_G[3:] @ up_G)) * up_G
         return TaskSpaceCommand(
             X_WD=X_WG,
             V_WD=V_WD,

@@ -133,17 +133,17 @@ def pulling_planner():
     return GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, ALONE), home
 
 
-def _pulling_context(planner, q, probes=0, moved_W=np.zeros(3)):
+def _pulling_context(planner, q, probes=0, moved_W=np.zeros(3), planned_G=PLANNED_G):
     """The planner at the start of a pull (probes = 0), or of probe `probes` (its direction from
     in_plane_directions_G) with the hand `moved_W` from where that probe started."""
     context = _fixed_inputs(planner, [], [], q)
     X_WG = planner._fk(q)
-    pull_G = PLANNED_G if probes == 0 else in_plane_directions_G(PLANNED_G)[probes - 1]
+    pull_G = planned_G if probes == 0 else in_plane_directions_G(planned_G)[probes - 1]
     plan = PlanState(
         phase=Phase.ACTUATE,
         X_WG=X_WG,
         q_grasp=np.array(q),
-        direction_G=PLANNED_G,
+        direction_G=planned_G,
         pull_direction_G=pull_G,
         actuation_start=0.0,
         p_WG_actuation_start=X_WG.translation(),
@@ -184,6 +184,22 @@ def test_while_a_probe_pulls_across_the_planned_direction_keeps_its_force(pullin
     plan = planner.GetOutputPort("plan").Eval(context)
     assert plan.pull_stuck
     assert np.allclose(_command(planner, context).wrench_G, 0.0)
+
+
+def test_the_hold_never_presses_down(pulling_planner):
+    """A lid whose planned pull points out and down: the hold keeps the outward part only, so it
+    does not press the lid shut while a probe lifts it."""
+    planner, q = pulling_planner
+    p = planner.params()
+    R_WG = planner._fk(q).rotation()
+    out_and_down_W = np.array([1.0, 0.0, -1.0]) / np.sqrt(2.0)
+    planned_G = R_WG.inverse() @ out_and_down_W
+    context = _pulling_context(planner, q, probes=1, planned_G=planned_G)
+    Simulator(planner, context).AdvanceTo(0.5 * p.probe_time)
+    hold_W = R_WG @ _command(planner, context).wrench_G[3:]
+    np.testing.assert_allclose(
+        hold_W, p.probe_hold_force * np.array([out_and_down_W[0], 0.0, 0.0]), atol=1e-9
+    )
 
 
 @pytest.mark.parametrize("along_probe", [True, False], ids=["moved_along_it", "moved_across_it"])
