@@ -354,18 +354,19 @@ class GraspPlanner(LeafSystem):
                 from aograsp_drake.motion_planning import plan_joint_path
 
                 # The pads may touch the seen part at the grasp and on the way in to it; on the
-                # way to the pre-grasp, nothing may.
-                with world.fingers_kept_clear():
-                    pregrasp_free = world.config_free(q_pregrasp)
-                if not (pregrasp_free and world.config_free(q_grasp)):
-                    reason = SkipReason.GRASP_COLLISION
-                    continue
-                if not world.edge_free(q_pregrasp, q_grasp):
-                    reason = SkipReason.APPROACH_COLLISION
-                    continue
+                # way to the pre-grasp, nothing may. One filter switch per candidate: with ~10^4
+                # voxels each switch of Drake's filter costs 0.25 s (open dishwasher doors).
+                grasp_free = world.config_free(q_grasp)
+                approach_free = grasp_free and world.edge_free(q_pregrasp, q_grasp)
                 # The measured posture can sit a hair outside a joint limit (a limit pressed, a push).
                 q_from = np.clip(q_now, world.q_lower, world.q_upper)
                 with world.fingers_kept_clear():
+                    if not (grasp_free and world.config_free(q_pregrasp)):
+                        reason = SkipReason.GRASP_COLLISION
+                        continue
+                    if not approach_free:
+                        reason = SkipReason.APPROACH_COLLISION
+                        continue
                     path = plan_joint_path(
                         world,
                         q_from,
