@@ -354,8 +354,8 @@ class GraspPlanner(LeafSystem):
                 from aograsp_drake.motion_planning import plan_joint_path
 
                 # The pads may touch the seen part at the grasp and on the way in to it; on the
-                # way to the pre-grasp, nothing may. One filter switch per candidate: with ~10^4
-                # voxels each switch of Drake's filter costs 0.25 s (open dishwasher doors).
+                # way to the pre-grasp, nothing may. One kept-clear block per candidate: with
+                # ~10^4 voxels each filter call costs 0.24 s, two per switch (open dishwashers).
                 grasp_free = world.config_free(q_grasp)
                 approach_free = grasp_free and world.edge_free(q_pregrasp, q_grasp)
                 # The measured posture can sit a hair outside a joint limit (a limit pressed, a push).

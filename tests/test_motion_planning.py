@@ -30,6 +30,8 @@ def _block(i_range, j_range, k_range):
 
 # x 0.30-0.45 m, y -0.09-0.09 m, z 0.255-0.66 m: where the straight path's hand passes.
 BLOCK = _block((20, 30), (-6, 6), (17, 44))
+# The hand inside the block: the voxels cover the palm at this posture.
+Q_IN_BLOCK = np.array([0.0, 0.2, 0.0, -1.6, 0.0, 1.8, 0.785])
 
 
 @pytest.fixture(scope="module")
@@ -72,11 +74,9 @@ def test_free_straight_segment_is_taken_as_is(world):
 
 
 def test_impossible_queries_return_their_reason(world):
-    # The hand inside the block: the voxels cover the palm at this posture.
-    q_in_block = np.array([0.0, 0.2, 0.0, -1.6, 0.0, 1.8, 0.785])
-    assert not world.config_free(q_in_block)
-    assert plan_joint_path(world, Q_START, q_in_block, timeout_s=0.01) == GOAL_IN_COLLISION
-    assert plan_joint_path(world, q_in_block, Q_GOAL, timeout_s=0.01) == START_IN_COLLISION
+    assert not world.config_free(Q_IN_BLOCK)
+    assert plan_joint_path(world, Q_START, Q_IN_BLOCK, timeout_s=0.01) == GOAL_IN_COLLISION
+    assert plan_joint_path(world, Q_IN_BLOCK, Q_GOAL, timeout_s=0.01) == START_IN_COLLISION
     # A query that needs the search, given far too little time for even one connection.
     assert plan_joint_path(world, Q_START, Q_GOAL, timeout_s=1e-4) == PLANNING_TIMEOUT
 
@@ -95,9 +95,8 @@ def test_a_start_that_grazes_the_voxels_is_left_by_the_nearest_free_posture(worl
     assert world.config_free(q_escaped) and np.max(np.abs(q_escaped - q_grazing)) <= 0.2
     assert all(world.edge_free(a, b) for a, b in zip(path.waypoints[1:-1], path.waypoints[2:]))
     # The hand deep inside the block is no graze: no free posture that near.
-    q_in_block = np.array([0.0, 0.2, 0.0, -1.6, 0.0, 1.8, 0.785])
     assert (
-        plan_joint_path(world, q_in_block, Q_GOAL, timeout_s=0.01, start_escape_radius=0.2)
+        plan_joint_path(world, Q_IN_BLOCK, Q_GOAL, timeout_s=0.01, start_escape_radius=0.2)
         == START_IN_COLLISION
     )
 
