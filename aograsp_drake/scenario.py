@@ -404,6 +404,7 @@ def _check_values(scenario: Scenario, filename: Path) -> None:
             "proposals.alternative_quality_ratio: must be within [0, 1], "
             f"got {scenario.proposals.alternative_quality_ratio}"
         )
+    problems += [f"proposals.orientation: {p}" for p in scenario.proposals.orientation.problems()]
     if scenario.policy.name not in POLICIES:
         problems.append(f"policy.name: unknown policy {scenario.policy.name!r} ({', '.join(POLICIES)})")
     for name in ("model_file", "metadata_file"):

@@ -217,7 +217,7 @@ def test_bad_inputs_are_rejected_or_contained():
     with pytest.raises(IndexError):
         compute_grasp_orientations(points_C, normals_C, [3])
     with pytest.raises(ValueError):
-        OrientationParams(approach_tilts_deg=(), approach_tilt_priors=(), camera_approach_prior=0.0)
+        OrientationParams(approach_tilts_deg=[], approach_tilt_priors=[], camera_approach_prior=0.0)
 
 
 @settings(max_examples=15, deadline=None)

@@ -311,3 +311,17 @@ def test_alternatives_are_the_points_other_approaches_best_first(bar_scene):
             np.testing.assert_allclose(
                 R @ direction_G, proposal.R_CG @ proposal.direction_of_motion_G, atol=1e-9
             )
+
+
+def test_the_orientation_settings_of_proposal_params_reach_the_orientation_search(bar_scene, rigid_scores):
+    from aograsp_drake.grasping import OrientationParams, ProposalParams
+
+    def first_grasp(orientation):
+        kwargs = ProposalParams(top_k=1, orientation=orientation).as_kwargs()
+        return propose_grasps(bar_scene.points_C, bar_scene.normals_C, rigid_scores, **kwargs)[0]
+
+    flush = first_grasp(OrientationParams(center_between_pads=False))
+    deeper = first_grasp(OrientationParams(center_between_pads=False, grasp_depth=0.02))
+    assert deeper.point_index == flush.point_index
+    # The TCP moves 2 cm along the approach z_G, nothing else.
+    np.testing.assert_allclose(deeper.p_CG - flush.p_CG, 0.02 * flush.R_CG[:, 2], atol=1e-9)

@@ -40,6 +40,10 @@ def _write(tmp_path: Path, text: str) -> Path:
             "proposals:\n  alternative_quality_ratio: 2.0\n",
             "proposals.alternative_quality_ratio: must be within",
         ),
+        (
+            "proposals:\n  orientation:\n    approach_tilts_deg: [0, 45, 90]\n",
+            "proposals.orientation: approach_tilts_deg and approach_tilt_priors must have equal length",
+        ),
         ("robot: [1, 2\n", "not valid YAML"),
     ],
 )
@@ -140,6 +144,8 @@ def test_planner_controller_and_proposal_settings_reach_their_systems(tmp_path):
         "controller.min_damping_G=[2, 2, 2, 20, 20, 20]",
         "proposals.top_k=4",
         "proposals.ranking=score",
+        "proposals.orientation.grasp_depth=0.01",
+        "proposals.orientation.approach_tilts_deg=[0, 60]",
         "gripper.grip_force=80",
         "policy.name=rigid",
     ]
@@ -149,6 +155,8 @@ def test_planner_controller_and_proposal_settings_reach_their_systems(tmp_path):
     assert planner.params().pregrasp_standoff == 0.15 and planner.params().actuation_duration == 2.5
     assert osc.params().posture_kp == 12.0 and osc.params().min_damping_G == [2, 2, 2, 20, 20, 20]
     assert proposer.params().top_k == 4 and proposer.params().ranking == "score"
+    assert proposer.params().orientation.grasp_depth == 0.01
+    assert proposer.params().orientation.approach_tilts_deg == [0, 60]
     plant = diagram.GetSubsystemByName("station").GetSubsystemByName("plant")
     actuator = plant.GetJointActuatorByName(FINGER_ACTUATOR)
     assert actuator.effort_limit() == 2 * 80.0

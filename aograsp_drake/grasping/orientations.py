@@ -62,9 +62,7 @@ finger that ends up inside a solid behind a visible face, with no points in its 
 detected.
 """
 
-from __future__ import annotations
-
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -96,9 +94,10 @@ _EXCLUDED_OFFSET = 1.0e7
 _CHUNK_ELEMENTS = 250_000
 
 
-@dataclass(frozen=True)
+@dataclass
 class OrientationParams:
-    """Tuning of `compute_grasp_orientations` (lengths in m, angles in degrees)."""
+    """Tuning of `compute_grasp_orientations` (lengths in m, angles in degrees); the scenario's
+    `proposals: orientation:`."""
 
     pca_radius: float = 0.04
     # Depth slab (along the approach, from the grasp point) whose neighbours enter the PCA.
@@ -109,8 +108,8 @@ class OrientationParams:
     collision_radius: float = 0.10
     max_neighbours: int = 384
     camera_ray_blend: float = 0.0  # 0: approach = -n; 1: approach = camera ray
-    approach_tilts_deg: tuple[float, ...] = (0.0, 90.0)
-    approach_tilt_priors: tuple[float, ...] = (1.0, 0.9)
+    approach_tilts_deg: list[float] = field(default_factory=lambda: [0.0, 90.0])
+    approach_tilt_priors: list[float] = field(default_factory=lambda: [1.0, 0.9])
     camera_approach_prior: float = 0.9  # 0 disables the camera-ray approach option
     # Approaches whose cosine with the camera ray is below this come from behind the surface.
     min_approach_view_cos: float = -0.2
@@ -134,18 +133,27 @@ class OrientationParams:
     anchor_preference: float = 0.15
 
     def __post_init__(self):
+        problems = self.problems()
+        if problems:
+            raise ValueError(problems[0])
+
+    def problems(self) -> list[str]:
+        """What makes these settings unusable, one line each (the scenario loader sets fields
+        after construction, so it asks again)."""
+        problems = []
         if len(self.approach_tilts_deg) != len(self.approach_tilt_priors):
-            raise ValueError("approach_tilts_deg and approach_tilt_priors must have equal length")
+            problems.append("approach_tilts_deg and approach_tilt_priors must have equal length")
         if self.num_inplane_angles < 1:
-            raise ValueError("num_inplane_angles must be >= 1")
+            problems.append("num_inplane_angles must be >= 1")
         if not 0.0 <= self.camera_ray_blend <= 1.0:
-            raise ValueError("camera_ray_blend must lie in [0, 1]")
+            problems.append("camera_ray_blend must lie in [0, 1]")
         if not 0.0 < self.opening <= gg.MAX_OPENING:
-            raise ValueError(f"opening must lie in (0, {gg.MAX_OPENING}]")
+            problems.append(f"opening must lie in (0, {gg.MAX_OPENING}]")
         if not self.approach_tilts_deg and self.camera_approach_prior <= 0.0:
-            raise ValueError("no approach option: give a tilt or a camera_approach_prior > 0")
+            problems.append("no approach option: give a tilt or a camera_approach_prior > 0")
         if self.max_neighbours < 1 or self.pca_radius <= 0 or self.collision_radius <= 0:
-            raise ValueError("neighbourhood sizes must be positive")
+            problems.append("neighbourhood sizes must be positive")
+        return problems
 
 
 @dataclass
@@ -178,7 +186,7 @@ class GraspOrientations:
         return self.R_CG[:, :, 1]
 
     @staticmethod
-    def empty() -> GraspOrientations:
+    def empty() -> "GraspOrientations":
         return GraspOrientations(
             candidate_indices=np.zeros(0, dtype=np.int64),
             R_CG=np.zeros((0, 3, 3)),

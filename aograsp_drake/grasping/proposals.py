@@ -17,7 +17,7 @@ Each proposal carries the direction of motion for actuation as in the paper: the
 normal at the grasp point pointing away from the object (toward the camera), expressed in G.
 """
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -60,9 +60,14 @@ class ProposalParams:
     # before a lower-scored point. 0: none.
     max_alternatives: int = 2
     alternative_quality_ratio: float = 0.5
+    # The gripper orientation search at each candidate point (orientations.py).
+    orientation: OrientationParams = field(default_factory=OrientationParams)
 
     def as_kwargs(self) -> dict:
-        return asdict(self)
+        """`propose_grasps`'s keyword arguments."""
+        kwargs = {f.name: getattr(self, f.name) for f in fields(self)}
+        kwargs["orientation_params"] = kwargs.pop("orientation")
+        return kwargs
 
 
 @dataclass
