@@ -405,6 +405,12 @@ def _check_values(scenario: Scenario, filename: Path) -> None:
             f"got {scenario.proposals.alternative_quality_ratio}"
         )
     problems += [f"proposals.orientation: {p}" for p in scenario.proposals.orientation.problems()]
+    if scenario.planner.max_attempts < 1:
+        problems.append(f"planner.max_attempts: must be >= 1, got {scenario.planner.max_attempts}")
+    if not scenario.planner.retry_pull_force_scale > 0.0:
+        problems.append(
+            f"planner.retry_pull_force_scale: must be > 0, got {scenario.planner.retry_pull_force_scale}"
+        )
     if scenario.policy.name not in POLICIES:
         problems.append(f"policy.name: unknown policy {scenario.policy.name!r} ({', '.join(POLICIES)})")
     for name in ("model_file", "metadata_file"):

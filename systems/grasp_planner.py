@@ -146,6 +146,11 @@ class PlannerParams:
     min_pull_progress: float = 0.02
     # A new attempt's grasp point is at least this far (m) from the points already tried.
     retry_min_distance: float = 0.03
+    # After an attempt whose part did not give (`not_actuated`), the next attempts pull with
+    # this many times the force (pull_damping and probe_hold_force), once per such attempt: a
+    # stiff hinge is met with more force on the retry, never on the first try (where more force
+    # throws the hand off doors that stall and then give). 1: the same force.
+    retry_pull_force_scale: float = 2.0
     # Plan around the perceived scene (the depth image's voxels) instead of the floor and support
     # alone; the path search's time limit (s) and speed (a fraction of the Panda's limits).
     cloud_obstacles: bool = True
@@ -186,6 +191,7 @@ class PlanState:
     attempts: list = dc.field(default_factory=list)
     tried_points_W: list = dc.field(default_factory=list)
     retrying: bool = False  # the attempt failed and another follows
+    pull_force_scale: float = 1.0  # retry_pull_force_scale per not_actuated attempt so far
     X_WGuardedStop: RigidTransform | None = None  # where a guarded approach stopped
     guarded_stops: int = 0
     recentres: int = 0  # re-centrings, all attempts
@@ -409,6 +415,8 @@ class GraspPlanner(LeafSystem):
             plan.reason = outcome
             plan.attempts.append((plan.proposal_index, outcome))
             plan.retrying = plan.attempt < p.max_attempts
+            if outcome == Outcome.NOT_ACTUATED:
+                plan.pull_force_scale *= p.retry_pull_force_scale
             go(next_phase if plan.retrying else Phase.DONE)
 
         if plan.phase == Phase.ACTUATE and p.follow_time_constant > 0:
@@ -760,12 +768,12 @@ class GraspPlanner(LeafSystem):
         # Damping along the pull direction only: B = c I + (B_pull − c) d dᵀ is not diagonal in
         # G, so approximate with per-axis damping weighted by |d| (d is usually close to −z_G).
         weights = np.abs(direction_G) / max(np.linalg.norm(direction_G), 1e-9)
-        damping_G[3:] += (p.pull_damping - p.compliant_damping) * weights
+        damping_G[3:] += (plan.pull_force_scale * p.pull_damping - p.compliant_damping) * weights
         V_WD = np.concatenate([np.zeros(3), speed * direction_W])
         wrench_G = np.zeros(6)
         if pulling and plan.probes > 0 and plan.probe_start >= 0:  # probing across: hold
             planned_G = np.asarray(plan.direction_G, float)
-            wrench_G[3:] = p.probe_hold_force * planned_G / np.linalg.norm(planned_G)
+            wrench_G[3:] = plan.pull_force_scale * p.probe_hold_force * planned_G / np.linalg.norm(planned_G)
             # Only what holds a part up, never its downward part: a lid whose planned pull
             # points out and down would be pressed shut against the probe lifting it.
             up_G = X_WG.rotation().inverse() @ np.array([0.0, 0.0, 1.0])

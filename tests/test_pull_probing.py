@@ -221,3 +221,39 @@ def test_a_probe_settles_only_when_the_hand_moved_along_it(pulling_planner, alon
     else:
         assert plan.probes == 2 and plan.probe_start > 0.0  # the next probe is under way
         np.testing.assert_allclose(plan.pull_direction_G, in_plane_directions_G(PLANNED_G)[1], atol=1e-9)
+
+
+def test_after_a_part_that_did_not_give_the_retry_pulls_harder():
+    """A pull that no probe moved ends the attempt `not_actuated`; the next attempt pulls with
+    retry_pull_force_scale times the force (the servo's damping and the probes' hold)."""
+    import dataclasses
+
+    from aograsp_drake.vocabulary import Outcome
+
+    scenario = Scenario()
+    home = np.asarray(scenario.robot.initial_positions, float)
+    params = dataclasses.replace(ALONE, max_attempts=2, retry_pull_force_scale=2.0)
+    planner = GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, params)
+    context = _pulling_context(planner, home)
+    before = _command(planner, context)
+    Simulator(planner, context).AdvanceTo(params.pull_probe_time + 4 * params.probe_time + 0.1)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    assert plan.attempts[-1][1] == Outcome.NOT_ACTUATED and plan.retrying
+    assert plan.pull_force_scale == 2.0
+    # The same still hand at the start of the retry's pull: twice the force along -z_G.
+    retry = _pulling_context(planner, home)
+    retry.SetAbstractState(
+        0, dataclasses.replace(retry.get_abstract_state(0).get_value(), pull_force_scale=2.0)
+    )
+    after = _command(planner, retry)
+    speed_G = planner._fk(home).rotation().inverse() @ after.V_WD[3:]
+    np.testing.assert_allclose(after.damping_G[3:] * speed_G, 2.0 * before.damping_G[3:] * speed_G, atol=1e-9)
+    assert after.damping_G[5] * params.pull_speed == pytest.approx(
+        2.0 * params.pull_damping * params.pull_speed
+    )
+    probing = _pulling_context(planner, home, probes=1)
+    probing.SetAbstractState(
+        0, dataclasses.replace(probing.get_abstract_state(0).get_value(), pull_force_scale=2.0)
+    )
+    hold_G = _command(planner, probing).wrench_G[3:]
+    np.testing.assert_allclose(hold_G, 2.0 * params.probe_hold_force * PLANNED_G, atol=1e-9)

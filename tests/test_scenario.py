@@ -44,6 +44,8 @@ def _write(tmp_path: Path, text: str) -> Path:
             "proposals:\n  orientation:\n    approach_tilts_deg: [0, 45, 90]\n",
             "proposals.orientation: approach_tilts_deg and approach_tilt_priors must have equal length",
         ),
+        ("planner:\n  max_attempts: 0\n", "planner.max_attempts: must be >= 1"),
+        ("planner:\n  retry_pull_force_scale: -2\n", "planner.retry_pull_force_scale: must be > 0"),
         ("robot: [1, 2\n", "not valid YAML"),
     ],
 )
