@@ -411,6 +411,11 @@ def _check_values(scenario: Scenario, filename: Path) -> None:
         problems.append(
             f"planner.retry_pull_force_scale: must be > 0, got {scenario.planner.retry_pull_force_scale}"
         )
+    if not scenario.planner.stuck_pull_force_scale >= 1.0:
+        problems.append(
+            "planner.stuck_pull_force_scale: must be >= 1 (1: no second round), "
+            f"got {scenario.planner.stuck_pull_force_scale}"
+        )
     if scenario.policy.name not in POLICIES:
         problems.append(f"policy.name: unknown policy {scenario.policy.name!r} ({', '.join(POLICIES)})")
     for name in ("model_file", "metadata_file"):

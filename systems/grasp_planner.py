@@ -23,7 +23,8 @@ Phases (as in the paper's real-robot procedure):
               `probe_in_plane`, a part that does not give way along it is pulled along the
               directions in the plane of its surface in turn (a sliding door), the planned
               direction keeping a feed-forward force meanwhile (what it held up stays up), until
-              the hand moves along one
+              the hand moves along one; if none does, the planned direction and the probes
+              once more at `stuck_pull_force_scale` times the force
     RELEASE   open the gripper
     RETREAT   (a failed attempt with attempts left) back out along the approach, gripper open
     RETURN    joint-space minimum-jerk move home, out of the camera's view, then PERCEIVE again
@@ -137,6 +138,11 @@ class PlannerParams:
     # (then the pull goes where the hand went): a part giving way across it (a door falling shut
     # under its weight) is not opening along it.
     probe_min_alignment: float = 0.5
+    # A pull that no direction moved (every probe failed) is tried once more, planned direction
+    # and probes, with this many times the force before the attempt ends `not_actuated`: a stiff
+    # hinge meets more force only after the usual force has failed along every direction, so a
+    # part that gives at the usual force is pulled exactly as before. 1: no second round.
+    stuck_pull_force_scale: float = 1.5
     release_time: float = 0.5
     # Attempts per episode; after a failed one the arm backs out, goes home and perceives again.
     max_attempts: int = 1
@@ -146,9 +152,9 @@ class PlannerParams:
     min_pull_progress: float = 0.02
     # A new attempt's grasp point is at least this far (m) from the points already tried.
     retry_min_distance: float = 0.03
-    # After an attempt whose part did not give (`not_actuated`), the next attempts pull with
-    # this many times the force (pull_damping and probe_hold_force), once per such attempt: a
-    # stiff hinge is met with more force on the retry, never on the first try (where more force
+    # After an attempt whose part did not give (`not_actuated`), the later attempts pull with
+    # this many times the force (pull_damping and probe_hold_force; not compounded): a stiff
+    # hinge is met with more force on the retry, never on the first try (where more force
     # throws the hand off doors that stall and then give). 1: the same force.
     retry_pull_force_scale: float = 2.0
     # Plan around the perceived scene (the depth image's voxels) instead of the floor and support
@@ -191,7 +197,8 @@ class PlanState:
     attempts: list = dc.field(default_factory=list)
     tried_points_W: list = dc.field(default_factory=list)
     retrying: bool = False  # the attempt failed and another follows
-    pull_force_scale: float = 1.0  # retry_pull_force_scale per not_actuated attempt so far
+    pull_force_scale: float = 1.0  # retry_pull_force_scale once an attempt was not_actuated
+    escalated: bool = False  # this pull's second round, at stuck_pull_force_scale
     X_WGuardedStop: RigidTransform | None = None  # where a guarded approach stopped
     guarded_stops: int = 0
     recentres: int = 0  # re-centrings, all attempts
@@ -416,7 +423,7 @@ class GraspPlanner(LeafSystem):
             plan.attempts.append((plan.proposal_index, outcome))
             plan.retrying = plan.attempt < p.max_attempts
             if outcome == Outcome.NOT_ACTUATED:
-                plan.pull_force_scale *= p.retry_pull_force_scale
+                plan.pull_force_scale = p.retry_pull_force_scale
             go(next_phase if plan.retrying else Phase.DONE)
 
         if plan.phase == Phase.ACTUATE and p.follow_time_constant > 0:
@@ -457,6 +464,7 @@ class GraspPlanner(LeafSystem):
                     plan.p_WG_actuation_start = self._fk(q).translation()
                     plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
                     plan.probes, plan.probe_time_spent, plan.pull_stuck = 0, 0.0, False
+                    plan.escalated = False
                     plan.probe_start = t if p.probe_in_plane else -1.0
                     plan.p_WG_probe_start = plan.p_WG_actuation_start
                     go(Phase.ACTUATE)
@@ -530,7 +538,14 @@ class GraspPlanner(LeafSystem):
             return
         plan.probe_time_spent += window
         directions_G = in_plane_directions_G(plan.direction_G)
-        if plan.probes >= len(directions_G):
+        none_gave = plan.probes >= len(directions_G)
+        if none_gave and not plan.escalated and p.stuck_pull_force_scale > plan.pull_force_scale:
+            plan.escalated = True
+            plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
+            plan.probes = 0
+            plan.probe_start, plan.p_WG_probe_start = t, p_WG
+            return
+        if none_gave:
             # Nothing gave: the rest of the pull goes the planned way, the best guess there is.
             plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
             plan.probe_start, plan.pull_stuck = -1.0, True
@@ -538,6 +553,13 @@ class GraspPlanner(LeafSystem):
         plan.pull_direction_G = directions_G[plan.probes]
         plan.probes += 1
         plan.probe_start, plan.p_WG_probe_start = t, p_WG
+
+    def _force_scale(self, plan: PlanState) -> float:
+        """How many times the usual pull force this pull commands: the attempt's scale, raised to
+        stuck_pull_force_scale in the pull's second round."""
+        if plan.escalated:
+            return max(plan.pull_force_scale, self._params.stuck_pull_force_scale)
+        return plan.pull_force_scale
 
     def _end_pull(self, plan: PlanState, q: np.ndarray, t: float) -> None:
         plan.actuation_end = t
@@ -768,12 +790,14 @@ class GraspPlanner(LeafSystem):
         # Damping along the pull direction only: B = c I + (B_pull − c) d dᵀ is not diagonal in
         # G, so approximate with per-axis damping weighted by |d| (d is usually close to −z_G).
         weights = np.abs(direction_G) / max(np.linalg.norm(direction_G), 1e-9)
-        damping_G[3:] += (plan.pull_force_scale * p.pull_damping - p.compliant_damping) * weights
+        damping_G[3:] += (self._force_scale(plan) * p.pull_damping - p.compliant_damping) * weights
         V_WD = np.concatenate([np.zeros(3), speed * direction_W])
         wrench_G = np.zeros(6)
         if pulling and plan.probes > 0 and plan.probe_start >= 0:  # probing across: hold
             planned_G = np.asarray(plan.direction_G, float)
-            wrench_G[3:] = plan.pull_force_scale * p.probe_hold_force * planned_G / np.linalg.norm(planned_G)
+            wrench_G[3:] = (
+                self._force_scale(plan) * p.probe_hold_force * planned_G / np.linalg.norm(planned_G)
+            )
             # Only what holds a part up, never its downward part: a lid whose planned pull
             # points out and down would be pressed shut against the probe lifting it.
             up_G = X_WG.rotation().inverse() @ np.array([0.0, 0.0, 1.0])

@@ -179,8 +179,14 @@ def test_while_a_probe_pulls_across_the_planned_direction_keeps_its_force(pullin
     servo_W = command.V_WD[3:] / np.linalg.norm(command.V_WD[3:])
     probe_W = plan.X_WG.rotation() @ in_plane_directions_G(PLANNED_G)[0]
     np.testing.assert_allclose(servo_W, probe_W, atol=1e-6)
-    # When no direction gives, the pull goes back to the planned one, and the hold ends.
-    simulator.AdvanceTo(p.pull_probe_time + 4 * p.probe_time + 0.05)
+    # When no direction gives, the pull goes back to the planned one, and the hold ends: a
+    # second round at stuck_pull_force_scale, then (nothing gave again) stuck.
+    one_round = p.pull_probe_time + 4 * p.probe_time
+    simulator.AdvanceTo(one_round + 0.05)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    assert p.stuck_pull_force_scale > 1.0 and plan.escalated and not plan.pull_stuck
+    assert np.allclose(_command(planner, context).wrench_G, 0.0)
+    simulator.AdvanceTo(2 * one_round + 0.05)
     plan = planner.GetOutputPort("plan").Eval(context)
     assert plan.pull_stuck
     assert np.allclose(_command(planner, context).wrench_G, 0.0)
@@ -225,19 +231,33 @@ def test_a_probe_settles_only_when_the_hand_moved_along_it(pulling_planner, alon
 
 def test_after_a_part_that_did_not_give_the_retry_pulls_harder():
     """A pull that no probe moved ends the attempt `not_actuated`; the next attempt pulls with
-    retry_pull_force_scale times the force (the servo's damping and the probes' hold)."""
+    retry_pull_force_scale times the force (the servo's damping and the probes' hold), and a
+    second such attempt does not raise it again."""
     import dataclasses
 
     from aograsp_drake.vocabulary import Outcome
 
     scenario = Scenario()
     home = np.asarray(scenario.robot.initial_positions, float)
-    params = dataclasses.replace(ALONE, max_attempts=2, retry_pull_force_scale=2.0)
+    params = dataclasses.replace(
+        ALONE, max_attempts=2, retry_pull_force_scale=2.0, stuck_pull_force_scale=1.0
+    )
     planner = GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, params)
     context = _pulling_context(planner, home)
     before = _command(planner, context)
     Simulator(planner, context).AdvanceTo(params.pull_probe_time + 4 * params.probe_time + 0.1)
     plan = planner.GetOutputPort("plan").Eval(context)
+    assert plan.attempts[-1][1] == Outcome.NOT_ACTUATED and plan.retrying
+    assert plan.pull_force_scale == 2.0
+    # A retry that does not give either keeps twice the force: the scale is not compounded.
+    params = dataclasses.replace(params, max_attempts=3)
+    planner = GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, params)
+    second = _pulling_context(planner, home)
+    second.SetAbstractState(
+        0, dataclasses.replace(second.get_abstract_state(0).get_value(), attempt=2, pull_force_scale=2.0)
+    )
+    Simulator(planner, second).AdvanceTo(params.pull_probe_time + 4 * params.probe_time + 0.1)
+    plan = planner.GetOutputPort("plan").Eval(second)
     assert plan.attempts[-1][1] == Outcome.NOT_ACTUATED and plan.retrying
     assert plan.pull_force_scale == 2.0
     # The same still hand at the start of the retry's pull: twice the force along -z_G.
@@ -257,3 +277,30 @@ def test_after_a_part_that_did_not_give_the_retry_pulls_harder():
     )
     hold_G = _command(planner, probing).wrench_G[3:]
     np.testing.assert_allclose(hold_G, 2.0 * params.probe_hold_force * PLANNED_G, atol=1e-9)
+
+
+def test_a_pull_that_no_direction_moved_is_tried_again_harder_before_it_ends():
+    """With stuck_pull_force_scale = 2, a pull whose planned direction and probes all failed
+    goes round once more at twice the force; only when that fails too is it `not_actuated`."""
+    import dataclasses
+
+    from aograsp_drake.vocabulary import Outcome
+
+    scenario = Scenario()
+    home = np.asarray(scenario.robot.initial_positions, float)
+    params = dataclasses.replace(ALONE, max_attempts=2, stuck_pull_force_scale=2.0)
+    planner = GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, params)
+    context = _pulling_context(planner, home)
+    before = _command(planner, context)
+    one_round = params.pull_probe_time + 4 * params.probe_time
+    simulator = Simulator(planner, context)
+    simulator.AdvanceTo(one_round + 0.1)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    assert plan.escalated and plan.probes == 0 and not plan.attempts
+    np.testing.assert_allclose(plan.pull_direction_G, PLANNED_G)
+    after = _command(planner, context)
+    assert after.damping_G[5] == pytest.approx(2.0 * params.pull_damping)
+    assert before.damping_G[5] == pytest.approx(params.pull_damping)
+    simulator.AdvanceTo(2 * one_round + 0.1)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    assert plan.attempts[-1][1] == Outcome.NOT_ACTUATED

@@ -46,6 +46,7 @@ def _write(tmp_path: Path, text: str) -> Path:
         ),
         ("planner:\n  max_attempts: 0\n", "planner.max_attempts: must be >= 1"),
         ("planner:\n  retry_pull_force_scale: -2\n", "planner.retry_pull_force_scale: must be > 0"),
+        ("planner:\n  stuck_pull_force_scale: 0.5\n", "planner.stuck_pull_force_scale: must be >= 1"),
         ("robot: [1, 2\n", "not valid YAML"),
     ],
 )
