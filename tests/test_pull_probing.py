@@ -2,7 +2,8 @@
 proposal plans, does not move it; probing the directions in the plane of its surface does. And
 the probes' rules, on the planner alone: the planned direction keeps its force while a probe
 pulls across (a lift-up door it held up must not fall shut), and a direction settles only on
-motion along it."""
+motion along it. A drawer held shut harder than the usual pull opens only in the pull's second,
+stronger round."""
 
 import numpy as np
 import pytest
@@ -28,7 +29,9 @@ def _box(name: str, size, offset=(0.0, 0.0, 0.0), visual: bool = True) -> str:
     return shape + (f'<visual name="{name}">{pose}{geometry}</visual>' if visual else "")
 
 
-SLIDING_DOOR_SDF = f"""<?xml version="1.0"?>
+def _panel_on_slide_sdf(axis=(0, 1, 0), dynamics="<damping>20.0</damping>") -> str:
+    """The 2 cm panel with its bar handle on a prismatic joint along `axis` (world)."""
+    return f"""<?xml version="1.0"?>
 <sdf version="1.9"><model name="sliding_door">
   <link name="base"/>
   <link name="door">
@@ -40,20 +43,25 @@ SLIDING_DOOR_SDF = f"""<?xml version="1.0"?>
     {_box("post_bottom", (0.025, 0.01, 0.01), (0.0225, 0.0, -0.07), visual=False)}
   </link>
   <joint name="slide" type="prismatic"><parent>base</parent><child>door</child>
-    <axis><xyz>0 1 0</xyz><limit><lower>0</lower><upper>0.3</upper></limit>
-    <dynamics><damping>20.0</damping></dynamics></axis></joint>
+    <axis><xyz>{" ".join(map(str, axis))}</xyz><limit><lower>0</lower><upper>0.3</upper></limit>
+    <dynamics>{dynamics}</dynamics></axis></joint>
 </model></sdf>
 """
 
 
-def _scenario(tmp_path, probe_in_plane: bool) -> Scenario:
-    joint = {"name": "slide", "type": "prismatic", "axis": [0, 1, 0], "origin": [DOOR_X, 0, DOOR_Z]}
+def _panel_on_slide_scenario(tmp_path, axis=(0, 1, 0), dynamics="<damping>20.0</damping>") -> Scenario:
+    joint = {"name": "slide", "type": "prismatic", "axis": list(axis), "origin": [DOOR_X, 0, DOOR_Z]}
     metadata = {
         "joints": [dict(joint, lower=0.0, upper=0.3)],
         "parts": [{"link": "door", "joint": "slide", "kind": "door", "handles": []}],
         "bbox": {"min": [0.34, -0.15, 0.35], "max": [0.405, 0.15, 0.65]},
     }
-    scenario = own_object_scenario(tmp_path, "door", SLIDING_DOOR_SDF, metadata)
+    return own_object_scenario(tmp_path, "door", _panel_on_slide_sdf(axis, dynamics), metadata)
+
+
+def _scenario(tmp_path, probe_in_plane: bool) -> Scenario:
+    """A sliding door: the panel slides along its own face (world y)."""
+    scenario = _panel_on_slide_scenario(tmp_path)
     scenario.planner.probe_in_plane = probe_in_plane
     return scenario
 
@@ -93,6 +101,32 @@ def test_a_sliding_door_opens_only_when_the_pull_probes_in_plane(tmp_path, probe
         # second probe: the executed grasp may be the proposal turned 180° about its approach).
         assert plan.probes in (1, 2) and not plan.pull_stuck
         assert np.allclose(plan.X_WG.rotation() @ plan.pull_direction_G, [0.0, 1.0, 0.0], atol=0.2)
+
+
+# A drawer held shut by a preloaded spring: 50 N at q = 0 (200 N/m, its rest 25 cm behind the
+# stop), more than the pull's 40 N at a standstill, less than twice that.
+STIFF_DRAWER = "".join(
+    [
+        "<damping>20.0</damping>",
+        "<spring_reference>-0.25</spring_reference>",
+        "<spring_stiffness>200</spring_stiffness>",
+    ]
+)
+
+
+@pytest.mark.parametrize("stuck_pull_force_scale", [1.0, 2.0], ids=["one_round", "second_round_2x"])
+def test_a_drawer_held_shut_harder_than_the_pull_opens_in_the_second_round(tmp_path, stuck_pull_force_scale):
+    """Pulled along the drawer's rail (the surface normal), as planned: the usual force and the
+    probes leave it shut; the second round at twice the force opens it past 5 cm."""
+    scenario = _panel_on_slide_scenario(tmp_path, axis=(1, 0, 0), dynamics=STIFF_DRAWER)
+    scenario.object.hinge_friction = 0.0
+    scenario.planner.stuck_pull_force_scale = stuck_pull_force_scale
+    travel, plan = _pull_the_bar(scenario)
+    assert plan.phase == Phase.RELEASE, plan.reason
+    if stuck_pull_force_scale == 1.0:
+        assert abs(travel) < 0.005 and plan.pull_stuck and not plan.escalated
+    else:
+        assert travel > 0.05 and plan.escalated and not plan.pull_stuck
 
 
 @pytest.mark.parametrize(
