@@ -463,8 +463,8 @@ class GraspPlanner(LeafSystem):
                     plan.actuation_start = t
                     plan.p_WG_actuation_start = self._fk(q).translation()
                     plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
-                    plan.probes, plan.probe_time_spent, plan.pull_stuck = 0, 0.0, False
-                    plan.escalated = False
+                    plan.probes, plan.probe_time_spent = 0, 0.0
+                    plan.pull_stuck = plan.escalated = False
                     plan.probe_start = t if p.probe_in_plane else -1.0
                     plan.p_WG_probe_start = plan.p_WG_actuation_start
                     go(Phase.ACTUATE)
@@ -538,17 +538,15 @@ class GraspPlanner(LeafSystem):
             return
         plan.probe_time_spent += window
         directions_G = in_plane_directions_G(plan.direction_G)
-        none_gave = plan.probes >= len(directions_G)
-        if none_gave and not plan.escalated and p.stuck_pull_force_scale > plan.pull_force_scale:
-            plan.escalated = True
+        if plan.probes >= len(directions_G):
+            # Nothing gave: back to the planned way, the best guess there is; once more, harder
+            # (the second round), or for the rest of the pull.
             plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
-            plan.probes = 0
-            plan.probe_start, plan.p_WG_probe_start = t, p_WG
-            return
-        if none_gave:
-            # Nothing gave: the rest of the pull goes the planned way, the best guess there is.
-            plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
-            plan.probe_start, plan.pull_stuck = -1.0, True
+            if not plan.escalated and p.stuck_pull_force_scale > plan.pull_force_scale:
+                plan.escalated, plan.probes = True, 0
+                plan.probe_start, plan.p_WG_probe_start = t, p_WG
+            else:
+                plan.probe_start, plan.pull_stuck = -1.0, True
             return
         plan.pull_direction_G = directions_G[plan.probes]
         plan.probes += 1

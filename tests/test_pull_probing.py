@@ -5,6 +5,8 @@ pulls across (a lift-up door it held up must not fall shut), and a direction set
 motion along it. A drawer held shut harder than the usual pull opens only in the pull's second,
 stronger round."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RotationMatrix
@@ -16,6 +18,7 @@ from aograsp_drake.plant_assembly import MakeArmControllerPlant
 from aograsp_drake.scenario import Scenario
 from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase, PlanState, in_plane_directions_G
 from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
+from aograsp_drake.vocabulary import Outcome
 from tests.conftest import own_object_scenario
 
 DOOR_X, DOOR_Z = 0.35, 0.5  # the 2 cm panel's centre; its face toward the robot at x = 0.36
@@ -160,16 +163,28 @@ def test_probe_directions_for_a_face_pull_are_the_pads_axes():
 PLANNED_G = np.array([0.0, 0.0, -1.0])  # back along the approach
 
 
-@pytest.fixture(scope="module")
-def pulling_planner():
+def _planner_at_home(**changes) -> tuple[GraspPlanner, np.ndarray]:
+    """The planner with ALONE's settings (and `changes` to them), and the home posture."""
     scenario = Scenario()
     home = np.asarray(scenario.robot.initial_positions, float)
-    return GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, ALONE), home
+    params = dataclasses.replace(ALONE, **changes)
+    return GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, params), home
 
 
-def _pulling_context(planner, q, probes=0, moved_W=np.zeros(3), planned_G=PLANNED_G):
+@pytest.fixture(scope="module")
+def pulling_planner():
+    return _planner_at_home()
+
+
+def _one_round(p) -> float:
+    """How long a pull that nothing moves takes over the planned direction and its probes."""
+    return p.pull_probe_time + len(in_plane_directions_G(PLANNED_G)) * p.probe_time
+
+
+def _pulling_context(planner, q, probes=0, moved_W=np.zeros(3), planned_G=PLANNED_G, **plan_fields):
     """The planner at the start of a pull (probes = 0), or of probe `probes` (its direction from
-    in_plane_directions_G) with the hand `moved_W` from where that probe started."""
+    in_plane_directions_G) with the hand `moved_W` from where that probe started; `plan_fields`
+    set the rest of its PlanState (e.g. the attempt's pull_force_scale)."""
     context = _fixed_inputs(planner, [], [], q)
     X_WG = planner._fk(q)
     pull_G = planned_G if probes == 0 else in_plane_directions_G(planned_G)[probes - 1]
@@ -184,6 +199,7 @@ def _pulling_context(planner, q, probes=0, moved_W=np.zeros(3), planned_G=PLANNE
         probes=probes,
         probe_start=0.0,
         p_WG_probe_start=X_WG.translation() - np.asarray(moved_W, float),
+        **plan_fields,
     )
     context.SetAbstractState(0, plan)
     return context
@@ -215,7 +231,7 @@ def test_while_a_probe_pulls_across_the_planned_direction_keeps_its_force(pullin
     np.testing.assert_allclose(servo_W, probe_W, atol=1e-6)
     # When no direction gives, the pull goes back to the planned one, and the hold ends: a
     # second round at stuck_pull_force_scale, then (nothing gave again) stuck.
-    one_round = p.pull_probe_time + 4 * p.probe_time
+    one_round = _one_round(p)
     simulator.AdvanceTo(one_round + 0.05)
     plan = planner.GetOutputPort("plan").Eval(context)
     assert p.stuck_pull_force_scale > 1.0 and plan.escalated and not plan.pull_stuck
@@ -267,48 +283,28 @@ def test_after_a_part_that_did_not_give_the_retry_pulls_harder():
     """A pull that no probe moved ends the attempt `not_actuated`; the next attempt pulls with
     retry_pull_force_scale times the force (the servo's damping and the probes' hold), and a
     second such attempt does not raise it again."""
-    import dataclasses
-
-    from aograsp_drake.vocabulary import Outcome
-
-    scenario = Scenario()
-    home = np.asarray(scenario.robot.initial_positions, float)
-    params = dataclasses.replace(
-        ALONE, max_attempts=2, retry_pull_force_scale=2.0, stuck_pull_force_scale=1.0
-    )
-    planner = GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, params)
+    planner, home = _planner_at_home(max_attempts=3, retry_pull_force_scale=2.0, stuck_pull_force_scale=1.0)
+    params = planner.params()
     context = _pulling_context(planner, home)
     before = _command(planner, context)
-    Simulator(planner, context).AdvanceTo(params.pull_probe_time + 4 * params.probe_time + 0.1)
+    Simulator(planner, context).AdvanceTo(_one_round(params) + 0.1)
     plan = planner.GetOutputPort("plan").Eval(context)
     assert plan.attempts[-1][1] == Outcome.NOT_ACTUATED and plan.retrying
     assert plan.pull_force_scale == 2.0
     # A retry that does not give either keeps twice the force: the scale is not compounded.
-    params = dataclasses.replace(params, max_attempts=3)
-    planner = GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, params)
-    second = _pulling_context(planner, home)
-    second.SetAbstractState(
-        0, dataclasses.replace(second.get_abstract_state(0).get_value(), attempt=2, pull_force_scale=2.0)
-    )
-    Simulator(planner, second).AdvanceTo(params.pull_probe_time + 4 * params.probe_time + 0.1)
+    second = _pulling_context(planner, home, attempt=2, pull_force_scale=2.0)
+    Simulator(planner, second).AdvanceTo(_one_round(params) + 0.1)
     plan = planner.GetOutputPort("plan").Eval(second)
     assert plan.attempts[-1][1] == Outcome.NOT_ACTUATED and plan.retrying
     assert plan.pull_force_scale == 2.0
     # The same still hand at the start of the retry's pull: twice the force along -z_G.
-    retry = _pulling_context(planner, home)
-    retry.SetAbstractState(
-        0, dataclasses.replace(retry.get_abstract_state(0).get_value(), pull_force_scale=2.0)
-    )
-    after = _command(planner, retry)
+    after = _command(planner, _pulling_context(planner, home, pull_force_scale=2.0))
     speed_G = planner._fk(home).rotation().inverse() @ after.V_WD[3:]
     np.testing.assert_allclose(after.damping_G[3:] * speed_G, 2.0 * before.damping_G[3:] * speed_G, atol=1e-9)
     assert after.damping_G[5] * params.pull_speed == pytest.approx(
         2.0 * params.pull_damping * params.pull_speed
     )
-    probing = _pulling_context(planner, home, probes=1)
-    probing.SetAbstractState(
-        0, dataclasses.replace(probing.get_abstract_state(0).get_value(), pull_force_scale=2.0)
-    )
+    probing = _pulling_context(planner, home, probes=1, pull_force_scale=2.0)
     hold_G = _command(planner, probing).wrench_G[3:]
     np.testing.assert_allclose(hold_G, 2.0 * params.probe_hold_force * PLANNED_G, atol=1e-9)
 
@@ -316,17 +312,11 @@ def test_after_a_part_that_did_not_give_the_retry_pulls_harder():
 def test_a_pull_that_no_direction_moved_is_tried_again_harder_before_it_ends():
     """With stuck_pull_force_scale = 2, a pull whose planned direction and probes all failed
     goes round once more at twice the force; only when that fails too is it `not_actuated`."""
-    import dataclasses
-
-    from aograsp_drake.vocabulary import Outcome
-
-    scenario = Scenario()
-    home = np.asarray(scenario.robot.initial_positions, float)
-    params = dataclasses.replace(ALONE, max_attempts=2, stuck_pull_force_scale=2.0)
-    planner = GraspPlanner(MakeArmControllerPlant(scenario.robot.base_pose), home, params)
+    planner, home = _planner_at_home(max_attempts=2, stuck_pull_force_scale=2.0)
+    params = planner.params()
     context = _pulling_context(planner, home)
     before = _command(planner, context)
-    one_round = params.pull_probe_time + 4 * params.probe_time
+    one_round = _one_round(params)
     simulator = Simulator(planner, context)
     simulator.AdvanceTo(one_round + 0.1)
     plan = planner.GetOutputPort("plan").Eval(context)
