@@ -405,17 +405,8 @@ def _check_values(scenario: Scenario, filename: Path) -> None:
             f"got {scenario.proposals.alternative_quality_ratio}"
         )
     problems += [f"proposals.orientation: {p}" for p in scenario.proposals.orientation.problems()]
-    if scenario.planner.max_attempts < 1:
-        problems.append(f"planner.max_attempts: must be >= 1, got {scenario.planner.max_attempts}")
-    if not scenario.planner.retry_pull_force_scale > 0.0:
-        problems.append(
-            f"planner.retry_pull_force_scale: must be > 0, got {scenario.planner.retry_pull_force_scale}"
-        )
-    if not scenario.planner.stuck_pull_force_scale >= 1.0:
-        problems.append(
-            "planner.stuck_pull_force_scale: must be >= 1 (1: no second round), "
-            f"got {scenario.planner.stuck_pull_force_scale}"
-        )
+    problems += [f"planner.{p}" for p in scenario.planner.problems()]
+    problems += [f"controller.{p}" for p in scenario.controller.problems()]
     if scenario.policy.name not in POLICIES:
         problems.append(f"policy.name: unknown policy {scenario.policy.name!r} ({', '.join(POLICIES)})")
     for name in ("model_file", "metadata_file"):

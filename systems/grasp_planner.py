@@ -64,6 +64,7 @@ from pydrake.trajectories import PiecewisePolynomial
 from aograsp_drake.gripper_geometry import MAX_OPENING
 from aograsp_drake.gripper_model import opening_from_travel
 from aograsp_drake.robot_models import PANDA_ACCELERATION_LIMITS, PANDA_HOME_POSITIONS, PANDA_VELOCITY_LIMITS
+from aograsp_drake.settings_checks import range_problems
 from aograsp_drake.systems.operational_space_controller import TaskSpaceCommand
 from aograsp_drake.vocabulary import Outcome, PathFailure, SkipReason
 
@@ -174,6 +175,59 @@ class PlannerParams:
     # joint space (TaskSpaceCommand.track_posture), not only in the task's null space: without
     # it the arm could drift onto the stretched-elbow branch and stop 1-2 cm off the grasp.
     track_posture: bool = True
+
+    def problems(self) -> list[str]:
+        """The settings the planner cannot run with, each naming its field."""
+        return range_problems(
+            self,
+            positive=(
+                "update_period",
+                "min_move_time",
+                "max_joint_speed",
+                "approach_time",
+                "recentre_time",
+                "close_timeout",
+                "stall_speed",
+                "actuation_duration",
+                "pull_speed",
+                "pull_damping",
+                "probe_time",
+                "retreat_time",
+                "pull_probe_time",
+                "retry_pull_force_scale",
+                "voxel_size",
+                "planning_timeout",
+                "path_speed_fraction",
+                "ik_position_tolerance",
+                "ik_orientation_tolerance_deg",
+            ),
+            non_negative=(
+                "perceive_time",
+                "pregrasp_standoff",
+                "guard_force",
+                "recentre_step",
+                "max_recentres",
+                "recentre_shortfall",
+                "recentre_backoff",
+                "close_press_force",
+                "close_min_time",
+                "missed_opening",
+                "compliant_damping",
+                "rotational_damping",
+                "follow_time_constant",
+                "follow_min_speed",
+                "probe_hold_force",
+                "release_time",
+                "min_pull_progress",
+                "retry_min_distance",
+                "occupied_depth",
+                "start_escape_radius",
+            ),
+            # stuck_pull_force_scale 1: no second round.
+            at_least={"max_attempts": 1, "stuck_pull_force_scale": 1.0},
+            # path_speed_fraction: of the Panda's own velocity and acceleration limits.
+            within={"probe_min_alignment": (-1.0, 1.0), "path_speed_fraction": (0.0, 1.0)},
+        )
 
 
 @dc.dataclass

@@ -30,6 +30,7 @@ from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from aograsp_drake.robot_models import PANDA_TORQUE_LIMITS
+from aograsp_drake.settings_checks import range_problems
 
 
 @dc.dataclass
@@ -68,6 +69,26 @@ class OscParams:
     # real torque loop does; 500 Hz halves the Python cost of 1 kHz without changing the tests'
     # results); 0 computes them at every evaluation.
     control_period: float = 0.002
+
+    def problems(self) -> list[str]:
+        """The settings the controller cannot run with, each naming its field."""
+        problems = range_problems(
+            self,
+            non_negative=(
+                "damping_ratio",
+                "posture_kp",
+                "posture_kd",
+                "singularity_damping",
+                "joint_limit_margin",
+                "joint_limit_stiffness",
+                "control_period",
+            ),
+        )
+        if len(self.min_damping_G) != 6 or not all(d >= 0 for d in self.min_damping_G):
+            problems.append(
+                f"min_damping_G: must be 6 values >= 0 (3 rotational, 3 translational), got {self.min_damping_G}"
+            )
+        return problems
 
 
 def pose_error_G(X_WG: RigidTransform, X_WD: RigidTransform) -> np.ndarray:

@@ -1,5 +1,6 @@
 """Scenario YAML: every shipped file loads; malformed ones fail with one line naming the field."""
 
+import dataclasses
 from pathlib import Path
 
 import pytest
@@ -47,6 +48,10 @@ def _write(tmp_path: Path, text: str) -> Path:
         ("planner:\n  max_attempts: 0\n", "planner.max_attempts: must be >= 1"),
         ("planner:\n  retry_pull_force_scale: -2\n", "planner.retry_pull_force_scale: must be > 0"),
         ("planner:\n  stuck_pull_force_scale: 0.5\n", "planner.stuck_pull_force_scale: must be >= 1"),
+        ("planner:\n  pull_speed: 0\n", "planner.pull_speed: must be > 0, got 0.0"),
+        ("planner:\n  probe_min_alignment: 2\n", "planner.probe_min_alignment: must be within [-1, 1]"),
+        ("controller:\n  min_damping_G: [1, 2]\n", "controller.min_damping_G: must be 6 values >= 0"),
+        ("controller:\n  posture_kd: -4\n", "controller.posture_kd: must be >= 0"),
         ("robot: [1, 2\n", "not valid YAML"),
     ],
 )
@@ -56,6 +61,24 @@ def test_malformed_scenario_names_the_problem(tmp_path, text, expected):
     message = str(error.value)
     assert expected in message
     assert "\n" not in message
+
+
+@pytest.mark.parametrize("section", ["planner", "controller"])
+def test_every_numeric_setting_is_range_checked(section):
+    """A new planner or controller setting gets a range check: each number set to -2 (outside
+    every field's range) is named by the section's problems; the defaults have none."""
+    settings = getattr(Scenario(), section)
+    assert settings.problems() == []
+    numeric = [
+        f.name
+        for f in dataclasses.fields(settings)
+        if isinstance(getattr(settings, f.name), (int, float))
+        and not isinstance(getattr(settings, f.name), bool)
+    ]
+    assert numeric
+    for name in numeric:
+        problems = dataclasses.replace(settings, **{name: -2}).problems()
+        assert any(p.startswith(f"{name}: ") for p in problems), name
 
 
 def test_missing_file(tmp_path):
