@@ -246,6 +246,10 @@ def test_another_arm_suite_runs_without_the_papers_table(tmp_path, capsys):
     )
     assert main(["realworld", "--suite", str(tmp_path / "nowhere"), "--out", str(out)]) == 2
     assert "suite.csv not found" in capsys.readouterr().err
+    scene_file = tmp_path / "closed_box_0.yaml"
+    scene_file.write_text("random_seed: 1\n")
+    assert main(["realworld", "--suite", str(scene_file), "--out", str(out)]) == 2
+    assert "a file; a suite is a folder holding suite.csv" in capsys.readouterr().err
 
 
 def test_replays_pick_the_first_successes_and_failures_of_each_policy(tmp_path):

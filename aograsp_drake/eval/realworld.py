@@ -24,6 +24,10 @@ class RealWorldEvalError(ValueError):
 
 def load_suite(suite_dir: Path = SUITE_DIR) -> list[dict]:
     """The suite's rows: name, state (closed/open), cell (e.g. handle=cylindrical), object."""
+    if Path(suite_dir).is_file():
+        raise RealWorldEvalError(
+            f"{suite_dir}: a file; a suite is a folder holding {SUITE_CSV} and its scenes' YAML files"
+        )
     path = Path(suite_dir) / SUITE_CSV
     if not path.is_file():
         raise RealWorldEvalError(
