@@ -396,6 +396,25 @@ def test_realworld_report_says_where_failed_episodes_ended():
     assert "## Why no proposal was feasible" not in markdown  # records without skip_reasons
 
 
+def test_realworld_report_says_how_the_pads_met_the_part():
+    def record(outcome, angle=None):
+        attempt = {"attempt": 1, "outcome": outcome}
+        if angle is not None:
+            attempt["pad_wedge_angle_deg"] = angle
+        return _arm_record(outcome, attempts=[attempt])
+
+    records = [record("success", 0.5), record("success", 50.0), record("slipped", 90.0)]
+    records += [record("slipped", 89.0), record("missed"), record("no_feasible_grasp")]
+    markdown, _ = build_report("realworld", records, "t", paper_suite=False)
+    section = markdown.split("## How the pads met the part at the end of each close")[1]
+    assert "| rigid | success | 2 | 0 | 1 | 1 |" in section
+    assert "| rigid | slipped | 2 | 0 | 0 | 2 |" in section
+    assert "| rigid | missed | 1 | 1 | 0 | 0 |" in section
+    assert "no_feasible_grasp" not in section.split("##")[0]  # never closed
+    older = [_arm_record("missed", attempts=[{"attempt": 1, "outcome": "missed"}])]
+    assert "How the pads met" not in build_report("realworld", older, "t", paper_suite=False)[0]
+
+
 def test_realworld_report_counts_why_no_proposal_was_feasible():
     def record(outcome, skip_reasons):
         return _arm_record(outcome, policy="aograsp", skip_reasons=skip_reasons)
