@@ -384,15 +384,17 @@ def _arm_record(outcome: str, policy: str = "rigid", **fields) -> dict:
 
 
 def test_realworld_report_says_where_failed_episodes_ended():
-    def record(outcome, guarded_stops=0):
-        return _arm_record(outcome, guarded_stops=guarded_stops)
+    def record(outcome, guarded_stops=0, target_part="door"):
+        return _arm_record(outcome, guarded_stops=guarded_stops, target_part=target_part)
 
     records = [record("success"), record("missed", 1), record("missed"), record("no_feasible_grasp")]
     records += [record("closed_instead"), record("slipped", 1)]
+    records += [record("not_actuated", target_part=""), record("not_actuated")]
     markdown, _ = build_report("realworld", records, "t", paper_suite=False)
     section = markdown.split("## Where the failed episodes ended")[1]
-    # planning 1, close 2, pull 2, other 0; 2 of the failures stopped on contact.
-    assert "| rigid | 1 | 2 | 2 | 0 | 2 |" in section
+    # planning 1, close 2, pull 4, other 0; 2 of the failures stopped on contact; 1 pull held
+    # the object's body only.
+    assert "| rigid | 1 | 2 | 4 | 0 | 2 | 1 |" in section
     assert "## Why no proposal was feasible" not in markdown  # records without skip_reasons
 
 

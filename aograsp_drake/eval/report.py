@@ -159,9 +159,15 @@ FAILURE_PHASES = {
 
 
 def _failure_phase_table(records: list[dict], policies: list[str]) -> str:
-    """Failed episodes by the phase they ended in, and how many of them had an approach that
-    stopped on contact (guarded)."""
-    columns = [*FAILURE_PHASES, "other", "of which the approach stopped on contact"]
+    """Failed episodes by the phase they ended in, how many of them had an approach that
+    stopped on contact (guarded), and how many pulls held no moving part (`not_actuated` with
+    no target part: the grasp was on the object's body, or on nothing, which no pull opens)."""
+    columns = [
+        *FAILURE_PHASES,
+        "other",
+        "of which the approach stopped on contact",
+        "of which the pull held no moving part",
+    ]
     rows = []
     for p in policies:
         failed = [r for r in records if r["policy"] == p and not r["success"]]
@@ -170,7 +176,14 @@ def _failure_phase_table(records: list[dict], policies: list[str]) -> str:
             for r in failed
         )
         guarded = sum(1 for r in failed if r.get("guarded_stops", 0) > 0)
-        rows.append([p] + [str(by_phase[c]) for c in [*FAILURE_PHASES, "other"]] + [str(guarded)])
+        holding_no_part = sum(
+            1 for r in failed if r["outcome"] == Outcome.NOT_ACTUATED and r.get("target_part") == ""
+        )
+        rows.append(
+            [p]
+            + [str(by_phase[c]) for c in [*FAILURE_PHASES, "other"]]
+            + [str(guarded), str(holding_no_part)]
+        )
     return markdown_table(["policy (failed episodes)"] + columns, rows)
 
 
