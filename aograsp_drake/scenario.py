@@ -395,16 +395,7 @@ def _check_values(scenario: Scenario, filename: Path) -> None:
         )
     if scenario.perception.num_points < 1:
         problems.append(f"perception.num_points: must be positive, got {scenario.perception.num_points}")
-    if scenario.proposals.max_alternatives < 0:
-        problems.append(
-            f"proposals.max_alternatives: must be >= 0, got {scenario.proposals.max_alternatives}"
-        )
-    if not 0.0 <= scenario.proposals.alternative_quality_ratio <= 1.0:
-        problems.append(
-            "proposals.alternative_quality_ratio: must be within [0, 1], "
-            f"got {scenario.proposals.alternative_quality_ratio}"
-        )
-    problems += [f"proposals.orientation: {p}" for p in scenario.proposals.orientation.problems()]
+    problems += [f"proposals.{p}" for p in scenario.proposals.problems()]
     problems += [f"planner.{p}" for p in scenario.planner.problems()]
     problems += [f"controller.{p}" for p in scenario.controller.problems()]
     if scenario.policy.name not in POLICIES:

@@ -1,5 +1,6 @@
 """Scenario YAML: every shipped file loads; malformed ones fail with one line naming the field."""
 
+import copy
 import dataclasses
 from pathlib import Path
 
@@ -45,6 +46,9 @@ def _write(tmp_path: Path, text: str) -> Path:
             "proposals:\n  orientation:\n    approach_tilts_deg: [0, 45, 90]\n",
             "proposals.orientation: approach_tilts_deg and approach_tilt_priors must have equal length",
         ),
+        ("proposals:\n  top_k: 0\n", "proposals.top_k: must be > 0, got 0"),
+        ("proposals:\n  ranking: best\n", "proposals.ranking: must be one of score_x_quality, score"),
+        ("proposals:\n  min_quality: 1.5\n", "proposals.min_quality: must be within [0, 1]"),
         ("planner:\n  max_attempts: 0\n", "planner.max_attempts: must be >= 1"),
         ("planner:\n  retry_pull_force_scale: -2\n", "planner.retry_pull_force_scale: must be > 0"),
         ("planner:\n  stuck_pull_force_scale: 0.5\n", "planner.stuck_pull_force_scale: must be >= 1"),
@@ -63,11 +67,14 @@ def test_malformed_scenario_names_the_problem(tmp_path, text, expected):
     assert "\n" not in message
 
 
-@pytest.mark.parametrize("section", ["planner", "controller"])
+@pytest.mark.parametrize("section", ["proposals", "proposals.orientation", "planner", "controller"])
 def test_every_numeric_setting_is_range_checked(section):
-    """A new planner or controller setting gets a range check: each number set to -2 (outside
-    every field's range) is named by the section's problems; the defaults have none."""
-    settings = getattr(Scenario(), section)
+    """A new proposals, orientation, planner or controller setting gets a range check: each
+    number set to -2 (outside every field's range but the signed grasp_depth's) is named by the
+    section's problems, as the loader asks them after setting fields; the defaults have none."""
+    settings = Scenario()
+    for part in section.split("."):
+        settings = getattr(settings, part)
     assert settings.problems() == []
     numeric = [
         f.name
@@ -76,9 +83,10 @@ def test_every_numeric_setting_is_range_checked(section):
         and not isinstance(getattr(settings, f.name), bool)
     ]
     assert numeric
-    for name in numeric:
-        problems = dataclasses.replace(settings, **{name: -2}).problems()
-        assert any(p.startswith(f"{name}: ") for p in problems), name
+    for name in set(numeric) - {"grasp_depth"}:
+        changed = copy.copy(settings)  # not dataclasses.replace: OrientationParams raises on init
+        setattr(changed, name, -2)
+        assert any(p.startswith(f"{name}: ") for p in changed.problems()), name
 
 
 def test_missing_file(tmp_path):

@@ -68,6 +68,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from aograsp_drake import gripper_geometry as gg
+from aograsp_drake.settings_checks import range_problems
 
 # Gripper volumes in G, derived once from the single source of truth.
 FINGER_HALF_WIDTH = max(gg.PAD_SIZE[0], gg.FINGER_SIZE[0]) / 2  # along x_G
@@ -143,17 +144,38 @@ class OrientationParams:
         problems = []
         if len(self.approach_tilts_deg) != len(self.approach_tilt_priors):
             problems.append("approach_tilts_deg and approach_tilt_priors must have equal length")
-        if self.num_inplane_angles < 1:
-            problems.append("num_inplane_angles must be >= 1")
-        if not 0.0 <= self.camera_ray_blend <= 1.0:
-            problems.append("camera_ray_blend must lie in [0, 1]")
         if not 0.0 < self.opening <= gg.MAX_OPENING:
-            problems.append(f"opening must lie in (0, {gg.MAX_OPENING}]")
+            problems.append(f"opening: must be within (0, {gg.MAX_OPENING}], got {self.opening}")
         if not self.approach_tilts_deg and self.camera_approach_prior <= 0.0:
             problems.append("no approach option: give a tilt or a camera_approach_prior > 0")
-        if self.max_neighbours < 1 or self.pca_radius <= 0 or self.collision_radius <= 0:
-            problems.append("neighbourhood sizes must be positive")
-        return problems
+        if not all(prior >= 0 for prior in self.approach_tilt_priors):
+            problems.append(f"approach_tilt_priors: must be >= 0, got {self.approach_tilt_priors}")
+        # grasp_depth is signed (< 0: the TCP stops short of the grasp point).
+        return problems + range_problems(
+            self,
+            positive=("pca_radius", "collision_radius", "contact_radius"),
+            non_negative=(
+                "pca_depth_front",
+                "pca_depth_back",
+                "camera_approach_prior",
+                "max_center_shift",
+                "collision_margin",
+                "collision_tolerance_points",
+                "min_support_points",
+                "width_margin",
+                "approach_sweep",
+                "anchor_preference",
+            ),
+            at_least={"max_neighbours": 1, "num_inplane_angles": 1},
+            within={
+                "camera_ray_blend": (0.0, 1.0),
+                "spatial_pca_weight": (0.0, 1.0),
+                "min_approach_view_cos": (-1.0, 1.0),
+                "antipodal_weight": (0.0, 1.0),
+                "contact_full_deg": (0.0, 90.0),
+                "contact_cone_deg": (0.0, 90.0),
+            },
+        )
 
 
 @dataclass

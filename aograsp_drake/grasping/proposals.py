@@ -27,6 +27,7 @@ from aograsp_drake.grasping.orientations import (
     clean_normals,
     compute_grasp_orientations,
 )
+from aograsp_drake.settings_checks import range_problems
 
 RANKING = "score_x_quality"
 RANKINGS = (RANKING, "score")
@@ -62,6 +63,20 @@ class ProposalParams:
     alternative_quality_ratio: float = 0.5
     # The gripper orientation search at each candidate point (orientations.py).
     orientation: OrientationParams = field(default_factory=OrientationParams)
+
+    def problems(self) -> list[str]:
+        """The settings `propose_grasps` cannot run with, each naming its field."""
+        problems = range_problems(
+            self,
+            positive=("top_k", "candidate_pool", "part_normal_radius"),
+            non_negative=("nms_radius", "max_alternatives"),
+            # away_from_object_cos >= 1: never flip.
+            at_least={"away_from_object_cos": -1.0},
+            within={"min_quality": (0.0, 1.0), "alternative_quality_ratio": (0.0, 1.0)},
+        )
+        if self.ranking not in RANKINGS:
+            problems.append(f"ranking: must be one of {', '.join(RANKINGS)}, got {self.ranking!r}")
+        return problems + [f"orientation: {p}" for p in self.orientation.problems()]
 
     def as_kwargs(self) -> dict:
         """`propose_grasps`'s keyword arguments."""
