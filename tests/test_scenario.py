@@ -44,7 +44,7 @@ def _write(tmp_path: Path, text: str) -> Path:
         ),
         (
             "proposals:\n  orientation:\n    approach_tilts_deg: [0, 45, 90]\n",
-            "proposals.orientation: approach_tilts_deg and approach_tilt_priors must have equal length",
+            "proposals.orientation.approach_tilts_deg: must have as many entries as approach_tilt_priors",
         ),
         ("proposals:\n  top_k: 0\n", "proposals.top_k: must be > 0, got 0"),
         ("proposals:\n  ranking: best\n", "proposals.ranking: must be one of score_x_quality, score"),

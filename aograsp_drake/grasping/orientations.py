@@ -143,11 +143,14 @@ class OrientationParams:
         after construction, so it asks again)."""
         problems = []
         if len(self.approach_tilts_deg) != len(self.approach_tilt_priors):
-            problems.append("approach_tilts_deg and approach_tilt_priors must have equal length")
+            problems.append(
+                "approach_tilts_deg: must have as many entries as approach_tilt_priors, "
+                f"got {len(self.approach_tilts_deg)} and {len(self.approach_tilt_priors)}"
+            )
         if not 0.0 < self.opening <= gg.MAX_OPENING:
             problems.append(f"opening: must be within (0, {gg.MAX_OPENING}], got {self.opening}")
         if not self.approach_tilts_deg and self.camera_approach_prior <= 0.0:
-            problems.append("no approach option: give a tilt or a camera_approach_prior > 0")
+            problems.append("approach_tilts_deg: empty and camera_approach_prior 0: no approach option")
         if not all(prior >= 0 for prior in self.approach_tilt_priors):
             problems.append(f"approach_tilt_priors: must be >= 0, got {self.approach_tilt_priors}")
         # grasp_depth is signed (< 0: the TCP stops short of the grasp point).

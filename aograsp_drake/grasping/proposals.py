@@ -76,7 +76,7 @@ class ProposalParams:
         )
         if self.ranking not in RANKINGS:
             problems.append(f"ranking: must be one of {', '.join(RANKINGS)}, got {self.ranking!r}")
-        return problems + [f"orientation: {p}" for p in self.orientation.problems()]
+        return problems + [f"orientation.{p}" for p in self.orientation.problems()]
 
     def as_kwargs(self) -> dict:
         """`propose_grasps`'s keyword arguments."""
