@@ -1,4 +1,4 @@
-"""Range checks for a settings dataclass (the scenario's `planner:`, `controller:`).
+"""Range checks for a settings dataclass (the scenario's `proposals:`, `planner:`, `controller:`).
 
 Each problem names its field and the value it got, so the scenario loader can prefix the
 section and a user sees which row to mend; a value that is NaN fails every check. No pydrake.
