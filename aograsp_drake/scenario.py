@@ -376,6 +376,9 @@ def _resolve_object_files(scenario: Scenario, filename: Path) -> None:
 def _check_values(scenario: Scenario, filename: Path) -> None:
     """Semantic checks that typing cannot express."""
     problems = []
+    # Drake's RandomGenerator takes an unsigned 32-bit seed.
+    if not 0 <= scenario.random_seed < 2**32:
+        problems.append(f"random_seed: must be within [0, 2**32), got {scenario.random_seed}")
     if not scenario.simulation_duration > 0 or math.isinf(scenario.simulation_duration):
         problems.append(f"simulation_duration: must be a positive number, got {scenario.simulation_duration}")
     if len(scenario.robot.initial_positions) != 7:

@@ -32,6 +32,7 @@ def _write(tmp_path: Path, text: str) -> Path:
         ("robot:\n  grip_forc: 3\n", "robot.grip_forc: unknown field"),
         ("gripper:\n  grip_force: strong\n", "gripper.grip_force: expected float, got 'strong'"),
         ("random_seed: 1.5\n", "random_seed: expected int, got 1.5"),
+        ("random_seed: -1\n", "random_seed: must be within [0, 2**32), got -1"),
         ("cameras:\n  camera0:\n    width: ten\n", "cameras.camera0.width: expected int"),
         ("cameras:\n  camera0:\n    bogus: 1\n", "cameras.camera0.bogus: unknown field"),
         ("robot:\n  initial_positions: [0, 1]\n", "robot.initial_positions: the Panda has 7 joints"),

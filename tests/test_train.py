@@ -10,6 +10,7 @@ import collections
 import csv
 import dataclasses
 import math
+import typing
 
 import numpy as np
 import pytest
@@ -431,3 +432,28 @@ def test_cli_reports_a_missing_dataset_clearly(tmp_path):
     )
     with pytest.raises(TrainingError, match="no train_state.pt"):
         train(small_config(tmp_path, resume=True), HandleBlobDataset(1, "finetune"), {}, log=quiet)
+    (tmp_path / "not_a_dataset").mkdir()  # a folder, but no generated dataset in it
+    result = run_cli(
+        "aograsp_drake.train",
+        "finetune",
+        "--data",
+        str(tmp_path / "not_a_dataset"),
+        "--out",
+        str(tmp_path / "run2"),
+        timeout=120,
+    )
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert "not a generated dataset (no manifest.json" in result.stderr
+
+
+def test_every_numeric_setting_is_range_checked(tmp_path):
+    """Each number of a run's config set to -2 stops the run with one line naming the field
+    before any data is read; the defaults pass."""
+    config = TrainConfig(mode="finetune", data=str(tmp_path), out=str(tmp_path / "run"))
+    numeric = [  # int, float, and their `| None` (unset) forms
+        f.name for f in dataclasses.fields(config) if {int, float} & {f.type, *typing.get_args(f.type)}
+    ]
+    assert "epochs" in numeric and "max_minutes" in numeric
+    for name in numeric:
+        with pytest.raises(TrainingError, match=f"^{name}: must be"):
+            train(dataclasses.replace(config, **{name: -2}), HandleBlobDataset(1, "finetune"), {}, log=quiet)

@@ -62,6 +62,7 @@ from aograsp_drake.learning.losses import (
 )
 from aograsp_drake.learning.metrics import PointScoreMetrics
 from aograsp_drake.learning.pointscore_net import PointScoreNet
+from aograsp_drake.settings_checks import range_problems
 
 MODES = ("pretrain", "finetune")
 EVAL_SPLITS = ("val", "test")
@@ -743,6 +744,40 @@ def _merged_resume_config(saved: dict, requested: TrainConfig, log: Callable[[st
     return TrainConfig(**{key: merged[key] for key in requested_values})
 
 
+def _range_problems(config: TrainConfig) -> list[str]:
+    """The numbers of `config` outside their range, each naming its field (None: unset)."""
+    problems = range_problems(
+        config,
+        positive=("checkpoint_minutes", "val_minutes", "num_points"),
+        # lr 0: the weights stay as they are (a run that only validates).
+        non_negative=(
+            "lr",
+            "weight_decay",
+            "warmup_steps",
+            "val_max_clouds",
+            "hc_weight",
+            "mse_weight",
+            "min_state_positives",
+            "margin_pos",
+            "margin_neg",
+            "depth_noise_std",
+            "max_roll_deg",
+            "centre_offset_std",
+            "closed_weight",
+            "seed",
+        ),
+        at_least={"epochs": 1, "batch_size": 1, "log_every": 1, "num_pairs": 1, "num_negatives": 1},
+        within={"lr_final_fraction": (0.0, 1.0), "max_dropout": (0.0, 1.0)},
+    )
+    if config.max_minutes is not None and not config.max_minutes > 0:
+        problems.append(f"max_minutes: must be > 0 or unset, got {config.max_minutes}")
+    for name in ("max_steps", "val_every_steps", "threads"):
+        value = getattr(config, name)
+        if value is not None and not value >= 1:
+            problems.append(f"{name}: must be >= 1 or unset, got {value}")
+    return problems
+
+
 def _config_for_run(config: TrainConfig, log: Callable[[str], None]) -> tuple[TrainConfig, dict | None]:
     """The checked config the run goes on with and, when resuming, its saved train state (whose
     training settings win over the requested ones)."""
@@ -757,8 +792,9 @@ def _config_for_run(config: TrainConfig, log: Callable[[str], None]) -> tuple[Tr
     unknown = [split for split in config.eval_splits if split not in EVAL_SPLITS]
     if unknown:
         raise TrainingError(f"eval_splits must be among {EVAL_SPLITS}, got {', '.join(map(str, unknown))}")
-    if config.val_every_steps is not None and config.val_every_steps < 1:
-        raise TrainingError(f"val_every_steps must be at least 1, got {config.val_every_steps}")
+    problems = _range_problems(config)
+    if problems:
+        raise TrainingError(problems[0])
     if not config.resume:
         return config, None
     saved_state = _load_train_state(Path(config.out))
@@ -775,7 +811,13 @@ def _open_datasets(
     if train_items is None:
         if not Path(config.data).is_dir():
             raise TrainingError(f"--data {config.data}: not a directory")
-        train_items = open_generated_dataset(config.data, "train", config.mode)
+        try:
+            train_items = open_generated_dataset(config.data, "train", config.mode)
+        except (FileNotFoundError, KeyError, ValueError) as error:
+            raise TrainingError(
+                f"--data {config.data}: not a generated dataset ({error}); make one with "
+                "`python -m aograsp_drake.datagen --out DIR ...`"
+            ) from None
         eval_items = {}
         for split in config.eval_splits:
             try:
