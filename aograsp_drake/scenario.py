@@ -417,6 +417,11 @@ def _validate(scenario: Scenario) -> list[str]:
     as a traceback: non-finite numbers anywhere, unnamed joints, unusable model/metadata pairs."""
     problems = []
     _check_finite(scenario, "", problems)
+    for name, camera in scenario.cameras.items():
+        try:  # Drake validates a camera's intrinsics and clipping when it makes its models
+            camera.MakeCameras()
+        except RuntimeError as error:
+            problems.append(f"cameras.{name}: {_one_line(error)}")
     for joint_name in scenario.object.joint_positions:
         if not str(joint_name).strip():
             problems.append("object.joint_positions: an empty joint name")

@@ -289,6 +289,10 @@ def cmd_make_suite(args) -> int:
         out = args.out or "scenarios/realworld"
         paths = write_realworld_suite(Path(out), seed=args.seed)
     else:
+        for flag, value in (("--scenes-per-cell", args.scenes_per_cell), ("--instances", args.instances)):
+            if value < 1:
+                print(f"error: {flag}: must be at least 1, got {value}", file=sys.stderr)
+                return 2
         out = args.out or f"scenarios/procedural_{args.split}" + ("_turned" if args.turned else "")
         paths = write_procedural_suite(
             Path(out),

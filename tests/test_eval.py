@@ -250,6 +250,9 @@ def test_another_arm_suite_runs_without_the_papers_table(tmp_path, capsys):
     scene_file.write_text("random_seed: 1\n")
     assert main(["realworld", "--suite", str(scene_file), "--out", str(out)]) == 2
     assert "a file; a suite is a folder holding suite.csv" in capsys.readouterr().err
+    dev = str(REPO_ROOT / "scenarios" / "procedural_val")
+    assert main(["realworld", "--suite", dev, "--out", str(tmp_path / "neg"), "--max-jobs", "-1"]) == 2
+    assert "--max-jobs: must be >= 0, got -1" in capsys.readouterr().err  # not all but the last
 
 
 def test_replays_pick_the_first_successes_and_failures_of_each_policy(tmp_path):

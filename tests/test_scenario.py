@@ -35,6 +35,10 @@ def _write(tmp_path: Path, text: str) -> Path:
         ("random_seed: -1\n", "random_seed: must be within [0, 2**32), got -1"),
         ("cameras:\n  camera0:\n    width: ten\n", "cameras.camera0.width: expected int"),
         ("cameras:\n  camera0:\n    bogus: 1\n", "cameras.camera0.bogus: unknown field"),
+        (
+            "cameras:\n  camera0:\n    width: 0\n",
+            "cameras.camera0: Invalid camera configuration: Width (0) should be positive",
+        ),
         ("robot:\n  initial_positions: [0, 1]\n", "robot.initial_positions: the Panda has 7 joints"),
         ("object:\n  model_file: nowhere.urdf\n", "object.model_file: file not found"),
         ("policy:\n  name: magic\n", "policy.name: unknown policy"),

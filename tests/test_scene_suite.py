@@ -204,3 +204,12 @@ def test_no_open_part_starts_inside_the_robot_or_its_support():
         if (path.name.startswith("open") or path in TURNED_SCENES) and (pairs := _object_penetrations(path))
     }
     assert overlapping == {}
+
+
+def test_make_suite_rejects_an_empty_procedural_suite(tmp_path, capsys):
+    from aograsp_drake.scenes import main
+
+    out = tmp_path / "suite"
+    assert main(["make-suite", "procedural", "--scenes-per-cell", "0", "--out", str(out)]) == 2
+    assert "--scenes-per-cell: must be at least 1, got 0" in capsys.readouterr().err
+    assert not out.exists()

@@ -169,6 +169,9 @@ def main(argv=None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     if args.max_jobs is not None:
+        if args.max_jobs < 0:
+            print(f"error: --max-jobs: must be >= 0, got {args.max_jobs}", file=sys.stderr)
+            return 2
         jobs = jobs[: args.max_jobs]
     if not jobs:  # else an empty report, as if zero episodes were a result
         print("error: no jobs to run (an empty suite or data set, or --max-jobs 0)", file=sys.stderr)
