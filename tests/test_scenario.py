@@ -94,6 +94,17 @@ def test_every_numeric_setting_is_range_checked(section):
         assert any(p.startswith(f"{name}: ") for p in changed.problems()), name
 
 
+@pytest.mark.parametrize("name", ["Safe:abc", "Safe:-3"])
+def test_a_procedural_name_needs_a_seed(tmp_path, name):
+    """`<Category>:<seed>` with a seed that is not a non-negative integer names the field
+    when the object is resolved (before anything is built), not int()'s message."""
+    from aograsp_drake.station import resolve_scenario_object
+
+    scenario = load_scenario(_write(tmp_path, f"object:\n  name: '{name}'\n"))
+    with pytest.raises(ScenarioError, match="the seed after the colon must be a non-negative integer"):
+        resolve_scenario_object(scenario)
+
+
 def test_missing_file(tmp_path):
     with pytest.raises(ScenarioError, match="scenario file not found"):
         load_scenario(tmp_path / "absent.yaml")

@@ -212,6 +212,10 @@ def spec_for(name: str) -> ObjectSpec:
     """The spec behind a real-world name or "<Category>:<seed>"."""
     if ":" in name:
         category, seed = name.split(":", 1)
+        if not seed.strip().isdigit():
+            raise ValueError(
+                f"{name!r}: the seed after the colon must be a non-negative integer, got {seed!r}"
+            )
         return make_object(category, int(seed))
     return make_named_object(name)
 
