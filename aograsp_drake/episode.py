@@ -18,6 +18,16 @@ from aograsp_drake.station import resolve_scenario_object
 from aograsp_drake.vocabulary import Outcome
 
 
+def MakeEpisodeSimulator(scenario: Scenario, diagram) -> Simulator:
+    """A Simulator for an episode diagram with the scenario's simulator settings and its
+    random seed applied (not yet initialized)."""
+    simulator = Simulator(diagram)
+    ApplySimulatorConfig(scenario.simulator_config, simulator)
+    # SetRandomContext draws only declared random quantities; the scenario's defaults stay.
+    diagram.SetRandomContext(simulator.get_mutable_context(), RandomGenerator(scenario.random_seed))
+    return simulator
+
+
 def run_episode(
     scenario: Scenario,
     meshcat: Meshcat | None = None,
@@ -29,11 +39,8 @@ def run_episode(
     start = time.perf_counter()
     object_files = resolve_scenario_object(scenario)
     diagram = MakeEpisodeDiagram(scenario, meshcat=meshcat, fixed_proposals=fixed_proposals)
-    simulator = Simulator(diagram)
-    ApplySimulatorConfig(scenario.simulator_config, simulator)
+    simulator = MakeEpisodeSimulator(scenario, diagram)
     context = simulator.get_mutable_context()
-    diagram.SetRandomContext(context, RandomGenerator(scenario.random_seed))
-    # SetRandomContext draws only declared random quantities; the scenario's defaults stay.
     plant = diagram.GetSubsystemByName("station").GetSubsystemByName("plant")
     plant_context = plant.GetMyContextFromRoot(context)
     flange = plant.GetFrameByName(PANDA_FLANGE_LINK, plant.GetModelInstanceByName(PANDA))

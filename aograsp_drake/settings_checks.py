@@ -1,7 +1,8 @@
 """Range checks for a settings dataclass (the scenario's `proposals:`, `planner:`, `controller:`).
 
 Each problem names its field and the value it got, so the scenario loader can prefix the
-section and a user sees which row to mend; a value that is NaN fails every check. No pydrake.
+section and a user sees which row to mend; a value that is NaN fails every check, and None
+(an optional setting left unset) passes them all. No pydrake.
 """
 
 
@@ -17,18 +18,18 @@ def range_problems(
     problems = []
     for name in positive:
         value = getattr(settings, name)
-        if not value > 0:
+        if value is not None and not value > 0:
             problems.append(f"{name}: must be > 0, got {value}")
     for name in non_negative:
         value = getattr(settings, name)
-        if not value >= 0:
+        if value is not None and not value >= 0:
             problems.append(f"{name}: must be >= 0, got {value}")
     for name, low in (at_least or {}).items():
         value = getattr(settings, name)
-        if not value >= low:
+        if value is not None and not value >= low:
             problems.append(f"{name}: must be >= {low:g}, got {value}")
     for name, (low, high) in (within or {}).items():
         value = getattr(settings, name)
-        if not low <= value <= high:
+        if value is not None and not low <= value <= high:
             problems.append(f"{name}: must be within [{low:g}, {high:g}], got {value}")
     return problems

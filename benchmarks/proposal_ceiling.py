@@ -41,10 +41,8 @@ CLOSE_BY = 8.0
 
 def scene_ceiling(scenario) -> dict:
     """The proposals, the executed grasp and their floating outcomes for one scenario."""
-    from pydrake.common import RandomGenerator
-    from pydrake.systems.analysis import Simulator
-
     from aograsp_drake.diagram import MakeEpisodeDiagram
+    from aograsp_drake.episode import MakeEpisodeSimulator
     from aograsp_drake.floating_gripper import FloatingGripperLab
     from aograsp_drake.plant_assembly import OBJECT
     from aograsp_drake.station import resolve_scenario_object
@@ -52,9 +50,8 @@ def scene_ceiling(scenario) -> dict:
 
     object_files = resolve_scenario_object(scenario)
     diagram = MakeEpisodeDiagram(scenario)
-    simulator = Simulator(diagram)
+    simulator = MakeEpisodeSimulator(scenario, diagram)
     context = simulator.get_mutable_context()
-    diagram.SetRandomContext(context, RandomGenerator(scenario.random_seed))
     planner = diagram.GetSubsystemByName("planner")
     proposer = diagram.GetSubsystemByName("grasp_proposer")
     plant = diagram.GetSubsystemByName("station").GetSubsystemByName("plant")

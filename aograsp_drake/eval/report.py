@@ -190,13 +190,8 @@ def _failure_phase_table(records: list[dict], policies: list[str]) -> str:
 # Pads' contact normals this far from opposite at the end of a close press on two faces of one
 # edge or corner (systems/episode_monitor.pad_wedge_angle_deg): a wedge, not a pinch.
 WEDGE_ANGLE_DEG = 45.0
-CLOSED_ATTEMPT_OUTCOMES = (
-    Outcome.SUCCESS,
-    Outcome.SLIPPED,
-    Outcome.NOT_ACTUATED,
-    Outcome.CLOSED_INSTEAD,
-    Outcome.MISSED,
-)
+# The attempts whose pads closed on something or nothing: those that ended in the close or the pull.
+CLOSED_ATTEMPT_OUTCOMES = (Outcome.SUCCESS, *FAILURE_PHASES["pull"], *FAILURE_PHASES["close"])
 
 
 def _pad_contact_table(records: list[dict], policies: list[str]) -> str | None:

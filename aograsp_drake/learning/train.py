@@ -179,6 +179,10 @@ class TrainingError(RuntimeError):
 # Data
 
 
+# What `open_generated_dataset` raises for a folder that holds no usable split.
+NOT_A_DATASET_ERRORS = (FileNotFoundError, KeyError, ValueError)
+
+
 def open_generated_dataset(root: str | os.PathLike, split: str, mode: str):
     """`aograsp_drake.datagen.dataset.AOGraspDataset(root, split, mode)`, imported lazily so
     that the learning code does not depend on the generator being installed."""
@@ -746,9 +750,9 @@ def _merged_resume_config(saved: dict, requested: TrainConfig, log: Callable[[st
 
 def _range_problems(config: TrainConfig) -> list[str]:
     """The numbers of `config` outside their range, each naming its field (None: unset)."""
-    problems = range_problems(
+    return range_problems(
         config,
-        positive=("checkpoint_minutes", "val_minutes", "num_points"),
+        positive=("checkpoint_minutes", "val_minutes", "num_points", "max_minutes"),
         # lr 0: the weights stay as they are (a run that only validates).
         non_negative=(
             "lr",
@@ -766,16 +770,21 @@ def _range_problems(config: TrainConfig) -> list[str]:
             "closed_weight",
             "seed",
         ),
-        at_least={"epochs": 1, "batch_size": 1, "log_every": 1, "num_pairs": 1, "num_negatives": 1},
+        at_least=dict.fromkeys(
+            (
+                "epochs",
+                "batch_size",
+                "log_every",
+                "num_pairs",
+                "num_negatives",
+                "max_steps",
+                "val_every_steps",
+                "threads",
+            ),
+            1,
+        ),
         within={"lr_final_fraction": (0.0, 1.0), "max_dropout": (0.0, 1.0)},
     )
-    if config.max_minutes is not None and not config.max_minutes > 0:
-        problems.append(f"max_minutes: must be > 0 or unset, got {config.max_minutes}")
-    for name in ("max_steps", "val_every_steps", "threads"):
-        value = getattr(config, name)
-        if value is not None and not value >= 1:
-            problems.append(f"{name}: must be >= 1 or unset, got {value}")
-    return problems
 
 
 def _config_for_run(config: TrainConfig, log: Callable[[str], None]) -> tuple[TrainConfig, dict | None]:
@@ -813,7 +822,7 @@ def _open_datasets(
             raise TrainingError(f"--data {config.data}: not a directory")
         try:
             train_items = open_generated_dataset(config.data, "train", config.mode)
-        except (FileNotFoundError, KeyError, ValueError) as error:
+        except NOT_A_DATASET_ERRORS as error:
             raise TrainingError(
                 f"--data {config.data}: not a generated dataset ({error}); make one with "
                 "`python -m aograsp_drake.datagen --out DIR ...`"
@@ -822,7 +831,7 @@ def _open_datasets(
         for split in config.eval_splits:
             try:
                 eval_items[split] = open_generated_dataset(config.data, split, config.mode)
-            except (FileNotFoundError, KeyError, ValueError) as error:
+            except NOT_A_DATASET_ERRORS as error:
                 log(f"no held-out split {split!r} ({type(error).__name__}: {error}); skipped")
     eval_items = {split: items for split, items in (eval_items or {}).items() if len(items) > 0}
     if len(train_items) == 0:
