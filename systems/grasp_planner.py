@@ -24,7 +24,8 @@ Phases (as in the paper's real-robot procedure):
               directions in the plane of its surface in turn (a sliding door), the planned
               direction keeping a feed-forward force meanwhile (what it held up stays up), until
               the hand moves along one; if none does, the planned direction and the probes
-              once more at `stuck_pull_force_scale` times the force
+              once more at `stuck_pull_force_scale` times the force; a pull that gave way and
+              then stalls (`stall_window`) goes on at that force
     RELEASE   open the gripper
     RETREAT   (a failed attempt with attempts left) back out along the approach, gripper open
     RETURN    joint-space minimum-jerk move home, out of the camera's view, then PERCEIVE again
@@ -144,6 +145,12 @@ class PlannerParams:
     # hinge meets more force only after the usual force has failed along every direction, so a
     # part that gives at the usual force is pulled exactly as before. 1: no second round.
     stuck_pull_force_scale: float = 1.5
+    # A pull that has given way and then stalls (the hand moved less than stall_progress (m) in
+    # a stall_window (s) after its direction settled: a lift-up door held by its weight and
+    # hinge friction a few degrees on) goes on at stuck_pull_force_scale times the force, once.
+    # stall_window 0: no such step.
+    stall_window: float = 0.5
+    stall_progress: float = 0.01
     release_time: float = 0.5
     # Attempts per episode; after a failed one the arm backs out, goes home and perceives again.
     max_attempts: int = 1
@@ -222,6 +229,8 @@ class PlannerParams:
                 "retry_min_distance",
                 "occupied_depth",
                 "start_escape_radius",
+                "stall_window",
+                "stall_progress",
             ),
             # stuck_pull_force_scale 1: no second round.
             at_least={"max_attempts": 1, "stuck_pull_force_scale": 1.0},
@@ -272,6 +281,9 @@ class PlanState:
     p_WG_probe_start: np.ndarray | None = None
     probe_time_spent: float = 0.0
     pull_stuck: bool = False  # every probe failed to move the hand
+    # stall_window > 0: when and where the current stall window of the settled pull started.
+    stall_start: float = -1.0
+    p_WG_stall_start: np.ndarray | None = None
     X_WRetreatStart: RigidTransform | None = None
     q_return_start: np.ndarray | None = None
     pregrasp_path: PiecewisePolynomial | None = None  # with cloud_obstacles: q(t) to the pre-grasp
@@ -484,6 +496,8 @@ class GraspPlanner(LeafSystem):
             plan.pull_direction_G = self._followed_direction_G(context, plan.pull_direction_G)
         if plan.phase == Phase.ACTUATE and plan.probe_start >= 0:
             self._probe_if_stuck(plan, q, t)
+        elif plan.phase == Phase.ACTUATE and p.stall_window > 0 and not (plan.pull_stuck or plan.escalated):
+            self._escalate_if_stalled(plan, q, t)
         if plan.phase == Phase.PERCEIVE and elapsed >= p.perceive_time:
             self._perceive(context, plan, q)
             if plan.X_WG is None:
@@ -519,6 +533,7 @@ class GraspPlanner(LeafSystem):
                     plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
                     plan.probes, plan.probe_time_spent = 0, 0.0
                     plan.pull_stuck = plan.escalated = False
+                    plan.stall_start = -1.0
                     plan.probe_start = t if p.probe_in_plane else -1.0
                     plan.p_WG_probe_start = plan.p_WG_actuation_start
                     go(Phase.ACTUATE)
@@ -605,6 +620,19 @@ class GraspPlanner(LeafSystem):
         plan.pull_direction_G = directions_G[plan.probes]
         plan.probes += 1
         plan.probe_start, plan.p_WG_probe_start = t, p_WG
+
+    def _escalate_if_stalled(self, plan: PlanState, q: np.ndarray, t: float) -> None:
+        """Windows of stall_window along the settled pull: one in which the hand moved less than
+        stall_progress raises the force to stuck_pull_force_scale for the rest of the pull."""
+        p_WG = self._fk(q).translation()
+        if plan.stall_start < 0:
+            plan.stall_start, plan.p_WG_stall_start = t, p_WG
+            return
+        if t - plan.stall_start < self._params.stall_window:
+            return
+        if np.linalg.norm(p_WG - plan.p_WG_stall_start) < self._params.stall_progress:
+            plan.escalated = True
+        plan.stall_start, plan.p_WG_stall_start = t, p_WG
 
     def _force_scale(self, plan: PlanState) -> float:
         """How many times the usual pull force this pull commands: the attempt's scale, raised to

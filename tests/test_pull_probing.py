@@ -132,6 +132,30 @@ def test_a_drawer_held_shut_harder_than_the_pull_opens_in_the_second_round(tmp_p
         assert travel > 0.05 and plan.escalated and not plan.pull_stuck
 
 
+# A drawer on a spring (800 N/m from q = 0): it gives at once, and the usual pull holds it about
+# 4 cm out, short of the 5 cm threshold; one and a half times the force, about 6 cm.
+SPRUNG_DRAWER = (
+    "<damping>20.0</damping><spring_reference>0</spring_reference><spring_stiffness>800</spring_stiffness>"
+)
+
+
+@pytest.mark.parametrize("stall_window", [0.0, 0.5], ids=["no_stall_step", "stall_step"])
+def test_a_drawer_that_gives_and_stalls_short_opens_with_the_stall_step(tmp_path, stall_window):
+    """The pull settles on the rail (the drawer gave 2 cm within the first second), then the
+    drawer stalls against its spring; with stall_window > 0 the pull goes on at
+    stuck_pull_force_scale (1.5) times the force and opens it past 5 cm."""
+    scenario = _panel_on_slide_scenario(tmp_path, axis=(1, 0, 0), dynamics=SPRUNG_DRAWER)
+    scenario.object.hinge_friction = 0.0
+    scenario.planner.stall_window = stall_window
+    travel, plan = _pull_the_bar(scenario)
+    assert plan.phase == Phase.RELEASE, plan.reason
+    assert plan.probes == 0 and not plan.pull_stuck  # it settled on the planned direction
+    if stall_window == 0.0:
+        assert 0.02 < travel < 0.05 and not plan.escalated
+    else:
+        assert travel > 0.05 and plan.escalated
+
+
 @pytest.mark.parametrize(
     "planned_G",
     [(0.0, 0.0, -1.0), (0.0, 1.0, 0.0), (0.0, -0.96, 0.28), (0.6, 0.0, -0.8), (0.3, 0.3, 0.9)],
@@ -184,11 +208,12 @@ def _one_round(p) -> float:
 def _pulling_context(planner, q, probes=0, moved_W=np.zeros(3), planned_G=PLANNED_G, **plan_fields):
     """The planner at the start of a pull (probes = 0), or of probe `probes` (its direction from
     in_plane_directions_G) with the hand `moved_W` from where that probe started; `plan_fields`
-    set the rest of its PlanState (e.g. the attempt's pull_force_scale)."""
+    set the rest of its PlanState (e.g. the attempt's pull_force_scale; probe_start=-1.0: a pull
+    already settled)."""
     context = _fixed_inputs(planner, [], [], q)
     X_WG = planner._fk(q)
     pull_G = planned_G if probes == 0 else in_plane_directions_G(planned_G)[probes - 1]
-    plan = PlanState(
+    fields = dict(
         phase=Phase.ACTUATE,
         X_WG=X_WG,
         q_grasp=np.array(q),
@@ -199,9 +224,8 @@ def _pulling_context(planner, q, probes=0, moved_W=np.zeros(3), planned_G=PLANNE
         probes=probes,
         probe_start=0.0,
         p_WG_probe_start=X_WG.translation() - np.asarray(moved_W, float),
-        **plan_fields,
     )
-    context.SetAbstractState(0, plan)
+    context.SetAbstractState(0, PlanState(**(fields | plan_fields)))
     return context
 
 
@@ -328,3 +352,25 @@ def test_a_pull_that_no_direction_moved_is_tried_again_harder_before_it_ends():
     simulator.AdvanceTo(2 * one_round + 0.1)
     plan = planner.GetOutputPort("plan").Eval(context)
     assert plan.attempts[-1][1] == Outcome.NOT_ACTUATED
+
+
+def test_a_settled_pull_that_stalls_goes_on_harder_once():
+    """Stall windows along a settled pull (the planner alone, its hand held still): a window in
+    which the hand moved stall_progress or more changes nothing; the next, in which it stood
+    still, raises the force to stuck_pull_force_scale for the rest of the pull."""
+    planner, home = _planner_at_home(stall_window=0.5, stall_progress=0.01, stuck_pull_force_scale=1.5)
+    params = planner.params()
+    X_WG = planner._fk(home)
+    moved_W = X_WG.rotation() @ PLANNED_G * 1.5 * params.stall_progress
+    context = _pulling_context(
+        planner, home, probe_start=-1.0, stall_start=0.0, p_WG_stall_start=X_WG.translation() - moved_W
+    )
+    before = _command(planner, context)
+    simulator = Simulator(planner, context)
+    simulator.AdvanceTo(params.stall_window + 0.05)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    assert not plan.escalated and plan.stall_start > 0.0  # it moved: a new window began
+    simulator.AdvanceTo(2 * params.stall_window + 0.1)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    assert plan.escalated and not plan.pull_stuck and not plan.attempts
+    assert _command(planner, context).damping_G[5] == pytest.approx(1.5 * before.damping_G[5])
