@@ -24,8 +24,8 @@ Phases (as in the paper's real-robot procedure):
               directions in the plane of its surface in turn (a sliding door), the planned
               direction keeping a feed-forward force meanwhile (what it held up stays up), until
               the hand moves along one; if none does, the planned direction and the probes
-              once more at `stuck_pull_force_scale` times the force; a pull that gave way and
-              then stalls (`stall_window`) goes on at that force
+              once more at `stuck_pull_force_scale` times the force; with `stall_window` > 0,
+              a pull that gave way and then stalls goes on at that force
     RELEASE   open the gripper
     RETREAT   (a failed attempt with attempts left) back out along the approach, gripper open
     RETURN    joint-space minimum-jerk move home, out of the camera's view, then PERCEIVE again
@@ -149,7 +149,7 @@ class PlannerParams:
     # a stall_window (s) after its direction settled: a lift-up door held by its weight and
     # hinge friction a few degrees on) goes on at stuck_pull_force_scale times the force, once.
     # stall_window 0: no such step.
-    stall_window: float = 0.5
+    stall_window: float = 0.0
     stall_progress: float = 0.01
     release_time: float = 0.5
     # Attempts per episode; after a failed one the arm backs out, goes home and perceives again.
