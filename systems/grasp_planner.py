@@ -148,9 +148,11 @@ class PlannerParams:
     # A pull that has given way and then stalls (the hand moved less than stall_progress (m) in
     # a stall_window (s) after its direction settled: a lift-up door held by its weight and
     # hinge friction a few degrees on) goes on at stuck_pull_force_scale times the force, once.
-    # stall_window 0: no such step.
+    # stall_window 0: no such step (the default: a part at its stop stalls too, and the
+    # stronger pull throws the pads off it). stall_progress 3 mm, not 1 cm: a lid still rising
+    # 1 cm/s was stepped up and slipped.
     stall_window: float = 0.0
-    stall_progress: float = 0.01
+    stall_progress: float = 0.003
     release_time: float = 0.5
     # Attempts per episode; after a failed one the arm backs out, goes home and perceives again.
     max_attempts: int = 1
