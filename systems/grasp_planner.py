@@ -263,7 +263,8 @@ class PlanState:
     tried_points_W: list = dc.field(default_factory=list)
     retrying: bool = False  # the attempt failed and another follows
     pull_force_scale: float = 1.0  # retry_pull_force_scale once an attempt was not_actuated
-    escalated: bool = False  # this pull's second round, at stuck_pull_force_scale
+    # At stuck_pull_force_scale: this pull's second round, or (stall_window > 0) its stall step.
+    escalated: bool = False
     X_WGuardedStop: RigidTransform | None = None  # where a guarded approach stopped
     guarded_stops: int = 0
     recentres: int = 0  # re-centrings, all attempts
@@ -638,7 +639,7 @@ class GraspPlanner(LeafSystem):
 
     def _force_scale(self, plan: PlanState) -> float:
         """How many times the usual pull force this pull commands: the attempt's scale, raised to
-        stuck_pull_force_scale in the pull's second round."""
+        stuck_pull_force_scale in the pull's second round or after its stall step."""
         if plan.escalated:
             return max(plan.pull_force_scale, self._params.stuck_pull_force_scale)
         return plan.pull_force_scale
