@@ -142,10 +142,11 @@ def main(argv=None) -> int:
             atomic_write_bytes(args.out, "".join(json.dumps(r) + "\n" for r in done.values()).encode())
     names = [row["name"] for row in load_suite(args.suite)]
     if args.scenes:
-        unknown = sorted(set(args.scenes.split(",")) - set(names))
+        wanted = set(args.scenes.split(","))
+        unknown = sorted(wanted - set(names))
         if unknown:
             parser.error(f"--scenes: not in {args.suite}: {', '.join(unknown)}")
-        names = [n for n in names if n in args.scenes.split(",")]
+        names = [n for n in names if n in wanted]
     with Progress(transient=True) as progress, args.out.open("a") as out:
         task = progress.add_task("scenes", total=len(names), completed=len(done))
         for name in names:
