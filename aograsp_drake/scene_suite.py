@@ -52,6 +52,17 @@ MAX_TOP_HEIGHT = 0.85
 # cabinet's hinge=up and hinge=down cells, which the plain development suite has no likeness of.
 TURNED_CATEGORIES = ("Microwave", "Safe")
 TURNED_HINGES = ("up", "down")
+# The handles development family (`make-suite procedural --handles`): the real-world-style
+# cabinet's four handle kinds, each drawn at random in its style's ranges (not the cabinet's
+# own handles) and put on the doors of held-out instances of these train categories (a
+# side-hinged and a drop-down door), none of which the network saw a climbing hold on.
+HANDLE_STYLES = {
+    "cylindrical": "bar",
+    "lshaped": "lshaped",
+    "smooth_hold": "hold_smooth",
+    "textured_hold": "hold_textured",
+}
+HANDLES_CATEGORIES = ("Microwave", "Dishwasher")
 
 
 @dc.dataclass
@@ -108,6 +119,21 @@ def _turned_cells(split: str, instances_per_category: int) -> list[tuple[str, st
         for category in TURNED_CATEGORIES
     ]
     return [(state, f"hinge={hinge}", names) for state in ("closed", "open") for hinge in TURNED_HINGES]
+
+
+def _handles_cells(split: str, instances_per_category: int) -> list[tuple[str, str, list[str]]]:
+    """A closed and an open cell per real-world-style handle kind, on the handles family's
+    instances (cycled), each with its door's handle replaced by one of that kind."""
+    cells = []
+    for state in ("closed", "open"):
+        for handle, style in HANDLE_STYLES.items():
+            names = [
+                f"{category}:{seed}:handle_type={style}"
+                for seed in instance_seeds(split, instances_per_category)
+                for category in HANDLES_CATEGORIES
+            ]
+            cells.append((state, f"handle={handle}", names))
+    return cells
 
 
 def _hinge_roll_deg(metadata: dict, cell: str) -> float:
@@ -198,17 +224,48 @@ def realworld_scene_specs(seed: int = 0) -> list[SceneSpec]:
     return _scene_specs(_realworld_cells(), SCENES_PER_CELL, seed)
 
 
+# The procedural families: the development suite itself (a closed and an open cell per train
+# category) and the two made to look like the real-world-style cabinet's cells.
+PROCEDURAL_FAMILIES = {"categories": _procedural_cells, "turned": _turned_cells, "handles": _handles_cells}
+
+
 def procedural_scene_specs(
     seed: int = 0,
     split: str = "val",
     scenes_per_cell: int = PROCEDURAL_SCENES_PER_CELL,
     instances_per_category: int = PROCEDURAL_INSTANCES_PER_CATEGORY,
-    turned: bool = False,
+    family: str = "categories",
 ) -> list[SceneSpec]:
-    """The development suite, or with `turned` its family of side-hinged doors turned to
-    hinge on top and below (`TURNED_CATEGORIES`)."""
-    cells = (_turned_cells if turned else _procedural_cells)(split, instances_per_category)
+    """The development suite, or one of its families (`PROCEDURAL_FAMILIES`): "turned", its
+    side-hinged doors turned to hinge on top and below (`TURNED_CATEGORIES`); "handles", the
+    real-world-style handle kinds on held-out doors (`HANDLE_STYLES`)."""
+    if family not in PROCEDURAL_FAMILIES:
+        raise ValueError(f"family must be one of {sorted(PROCEDURAL_FAMILIES)}, got {family!r}")
+    cells = PROCEDURAL_FAMILIES[family](split, instances_per_category)
+    turned = family == "turned"
     return _scene_specs(cells, scenes_per_cell, seed, support_height=_reachable_support_height, turned=turned)
+
+
+def procedural_suite_command(
+    seed: int = 0,
+    split: str = "val",
+    scenes_per_cell: int = PROCEDURAL_SCENES_PER_CELL,
+    instances_per_category: int = PROCEDURAL_INSTANCES_PER_CATEGORY,
+    family: str = "categories",
+) -> str:
+    """The `make-suite` arguments that write this suite (the defaults left out)."""
+    words = ["procedural"]
+    for flag, value, default in (
+        ("--seed", seed, 0),
+        ("--split", split, "val"),
+        ("--scenes-per-cell", scenes_per_cell, PROCEDURAL_SCENES_PER_CELL),
+        ("--instances", instances_per_category, PROCEDURAL_INSTANCES_PER_CATEGORY),
+    ):
+        if value != default:
+            words += [flag, str(value)]
+    if family != "categories":
+        words.append(f"--{family}")
+    return " ".join(words)
 
 
 def _vec(values) -> str:
@@ -218,12 +275,14 @@ def _vec(values) -> str:
 SUITE_TITLES = {"realworld": "Real-world-style suite", "procedural": "Procedural development suite"}
 
 
-def scene_yaml(spec: SceneSpec, suite: str = "realworld") -> str:
+def scene_yaml(spec: SceneSpec, suite: str = "realworld", command: str | None = None) -> str:
+    """The scene's YAML; its header names the `make-suite` arguments (`command`, by default
+    just the suite) that write it."""
     joints = "".join(f"    {name}: {q:.6g}\n" for name, q in spec.joint_positions.items())
-    command = suite + (" --turned" if spec.object_roll_deg else "")
     return (
         f"# {SUITE_TITLES[suite]} scene {spec.name}: {spec.state} state, cell {spec.cell}.\n"
-        f"# Written by `python -m aograsp_drake.scenes make-suite {command}`; edit the generator, not this file.\n"
+        f"# Written by `python -m aograsp_drake.scenes make-suite {command or suite}`; edit the generator, "
+        "not this file.\n"
         f"random_seed: {spec.random_seed}\n"
         "object:\n"
         f"  name: {spec.object_name}\n"
@@ -256,20 +315,21 @@ def write_procedural_suite(
     split: str = "val",
     scenes_per_cell: int = PROCEDURAL_SCENES_PER_CELL,
     instances_per_category: int = PROCEDURAL_INSTANCES_PER_CATEGORY,
-    turned: bool = False,
+    family: str = "categories",
 ) -> list[Path]:
-    """Writes the procedural development suite's scene YAMLs and its `suite.csv`."""
-    specs = procedural_scene_specs(seed, split, scenes_per_cell, instances_per_category, turned)
-    return write_suite(out_dir, specs, "procedural")
+    """Writes the procedural development suite's (or a family's) scene YAMLs and `suite.csv`."""
+    sizes = (seed, split, scenes_per_cell, instances_per_category, family)
+    specs = procedural_scene_specs(*sizes)
+    return write_suite(out_dir, specs, "procedural", procedural_suite_command(*sizes))
 
 
-def write_suite(out_dir: Path, specs: list[SceneSpec], suite: str) -> list[Path]:
+def write_suite(out_dir: Path, specs: list[SceneSpec], suite: str, command: str | None = None) -> list[Path]:
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
     for spec in specs:
         path = out_dir / f"{spec.name}.yaml"
-        path.write_text(scene_yaml(spec, suite))
+        path.write_text(scene_yaml(spec, suite, command))
         paths.append(path)
     index = "name,state,cell,object\n" + "".join(
         f"{s.name},{s.state},{s.cell},{s.object_name}\n" for s in specs

@@ -272,11 +272,18 @@ def make_parser() -> argparse.ArgumentParser:
         default=PROCEDURAL_INSTANCES_PER_CATEGORY,
         help="procedural: instances per category (default %(default)s)",
     )
-    suite.add_argument(
+    family = suite.add_mutually_exclusive_group()
+    family.add_argument(
         "--turned",
         action="store_true",
         help="procedural: the family of side-hinged doors turned to hinge on top and below "
         "(default --out scenarios/procedural_<split>_turned)",
+    )
+    family.add_argument(
+        "--handles",
+        action="store_true",
+        help="procedural: the family of doors given the real-world-style cabinet's four handle kinds "
+        "(default --out scenarios/procedural_<split>_handles)",
     )
     suite.set_defaults(func=cmd_make_suite)
     return parser
@@ -293,14 +300,17 @@ def cmd_make_suite(args) -> int:
             if value < 1:
                 print(f"error: {flag}: must be at least 1, got {value}", file=sys.stderr)
                 return 2
-        out = args.out or f"scenarios/procedural_{args.split}" + ("_turned" if args.turned else "")
+        family = "turned" if args.turned else "handles" if args.handles else "categories"
+        out = args.out or f"scenarios/procedural_{args.split}" + (
+            "" if family == "categories" else f"_{family}"
+        )
         paths = write_procedural_suite(
             Path(out),
             seed=args.seed,
             split=args.split,
             scenes_per_cell=args.scenes_per_cell,
             instances_per_category=args.instances,
-            turned=args.turned,
+            family=family,
         )
     print(f"wrote {len(paths)} scenes and suite.csv to {out}")
     return 0

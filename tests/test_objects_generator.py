@@ -16,9 +16,12 @@ from aograsp_drake.objects import (
     list_named_objects,
     make_named_object,
     make_object,
+    parse_procedural_name,
     resolve_object,
+    spec_for,
 )
 from aograsp_drake.objects import geometry as geo
+from aograsp_drake.objects.library import cache_name
 from aograsp_drake.objects.parts import gravity_torque, rotate_about_axis
 from aograsp_drake.objects.writer import METADATA_FILE, MODEL_FILE, metadata, object_files
 
@@ -245,6 +248,30 @@ def test_overrides_replace_only_the_named_parameter():
         make_object("Microwave", 4, wdith=0.5)
     with pytest.raises(ValueError, match="unknown category"):
         make_object("Fridge", 0)
+
+
+def test_a_procedural_name_carries_parameter_overrides():
+    """ "<Category>:<seed>:<name>=<value>,..." is that instance with the named parameters
+    replaced (numbers read as numbers); a malformed assignment or a handle style the table
+    lacks is refused by name."""
+    assert parse_procedural_name("Microwave:100000") == ("Microwave", 100000, {})
+    assert parse_procedural_name("Microwave:7:handle_type=hold_textured,width=0.5") == (
+        "Microwave",
+        7,
+        {"handle_type": "hold_textured", "width": 0.5},
+    )
+    held = spec_for("Microwave:7:handle_type=hold_textured")
+    assert [h.type for h in held.handles] == ["hold_textured"]
+    plain = spec_for("Microwave:7")
+    assert held.params["width"] == plain.params["width"] and held.params["hinge"] == plain.params["hinge"]
+    # Its cache folder holds no character a file URI escapes, and is its own.
+    assert cache_name("Microwave:7") == "Microwave_7"
+    folders = {cache_name(f"Microwave:7:handle_type={style}") for style in ("bar", "hold_smooth")}
+    assert len(folders) == 2 and not any(set(folder) & set("=:,%") for folder in folders)
+    with pytest.raises(ValueError, match="overrides <name>=<value>"):
+        parse_procedural_name("Microwave:7:handle_type")
+    with pytest.raises(ValueError, match="'hold_smooth' is not a handle style here"):
+        spec_for("Safe:7:handle_type=hold_smooth")  # Safes draw from the shallow ("hard") table.
 
 
 def test_named_set_has_the_papers_21_objects(named_specs):

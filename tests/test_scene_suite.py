@@ -2,6 +2,7 @@
 every scene shows its object fully in the camera's frame."""
 
 import csv
+import re
 from collections import Counter
 
 import numpy as np
@@ -9,29 +10,28 @@ import pytest
 from conftest import REPO_ROOT
 
 from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, split_of_seed
-from aograsp_drake.objects import resolve_object
+from aograsp_drake.objects import parse_procedural_name, resolve_object
 from aograsp_drake.objects.viewpoints import box_corners, posed_bbox
 from aograsp_drake.scenario import load_scenario
 from aograsp_drake.scene_suite import (
+    HANDLE_STYLES,
     MAX_TOP_HEIGHT,
     MIN_BASE_CLEARANCE,
     TABLE_HEIGHT,
-    write_procedural_suite,
-    write_realworld_suite,
 )
+from aograsp_drake.scenes import main as scenes_main
 from aograsp_drake.scenes import render_images
 
 SUITE_DIR = REPO_ROOT / "scenarios" / "realworld"
 SCENES = sorted(SUITE_DIR.glob("*.yaml"))
 DEV_DIR = REPO_ROOT / "scenarios" / "procedural_val"
 DEV_SCENES = sorted(DEV_DIR.glob("*.yaml"))
-# The wider validation suite: the same generator, more instances and scenes per cell.
-WIDE_DEV_SCENES = sorted((REPO_ROOT / "scenarios" / "procedural_val_wide").glob("*.yaml"))
-WIDE_DEV_SIZES = dict(seed=7, scenes_per_cell=8, instances_per_category=4)
 # The turned family: side-hinged doors turned to hinge on top and below.
 TURNED_DIR = REPO_ROOT / "scenarios" / "procedural_val_turned"
 TURNED_SCENES = sorted(TURNED_DIR.glob("*.yaml"))
-TURNED_SIZES = dict(seed=0, scenes_per_cell=8, turned=True)
+# The handles family: the real-world-style handle kinds on held-out doors.
+HANDLES_DIR = REPO_ROOT / "scenarios" / "procedural_val_handles"
+HANDLES_SCENES = sorted(HANDLES_DIR.glob("*.yaml"))
 
 
 def test_suite_has_the_papers_proportions():
@@ -45,19 +45,19 @@ def test_suite_has_the_papers_proportions():
 
 
 @pytest.mark.parametrize(
-    "write_suite, scenes, sizes",
-    [
-        (write_realworld_suite, SCENES, dict(seed=0)),
-        (write_procedural_suite, DEV_SCENES, dict(seed=0)),
-        (write_procedural_suite, WIDE_DEV_SCENES, WIDE_DEV_SIZES),
-        (write_procedural_suite, TURNED_SCENES, TURNED_SIZES),
-    ],
-    ids=["realworld", "procedural_val", "procedural_val_wide", "procedural_val_turned"],
+    "suite_dir",
+    ["realworld", "procedural_val", "procedural_val_wide", "procedural_val_turned", "procedural_val_handles"],
 )
-def test_committed_suite_is_what_the_generator_writes(tmp_path, write_suite, scenes, sizes):
+def test_committed_suite_is_what_its_header_command_writes(tmp_path, suite_dir):
+    """Every scene's header names the `make-suite` command that writes it; run as written
+    (into a scratch folder), it writes the committed suite byte for byte."""
+    scenes = sorted((REPO_ROOT / "scenarios" / suite_dir).glob("*.yaml"))
     assert scenes
-    write_suite(tmp_path, **sizes)
+    commands = {re.search(r"make-suite ([^`]*)`", path.read_text()).group(1) for path in scenes}
+    assert len(commands) == 1
+    assert scenes_main(["make-suite", *commands.pop().split(), "--out", str(tmp_path)]) == 0
     assert len(list(tmp_path.glob("*.yaml"))) == len(scenes)
+    assert (tmp_path / "suite.csv").read_text() == (scenes[0].parent / "suite.csv").read_text()
     for path in scenes:
         assert (tmp_path / path.name).read_text() == path.read_text(), (
             f"{path.name} is stale: rerun make-suite"
@@ -116,13 +116,42 @@ def test_turned_family_hinges_its_doors_on_top_and_below():
         )
 
 
+def test_handles_family_puts_each_real_world_handle_kind_on_held_out_doors():
+    """A closed and an open cell per real-world-style handle kind, 4 scenes each; every scene's
+    object is a held-out (val) train-category instance whose one handle is of its cell's kind,
+    its dimensions drawn in that style's ranges, not the real-world cabinet's own."""
+    with open(HANDLES_DIR / "suite.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert Counter((row["state"], row["cell"]) for row in rows) == {
+        (state, f"handle={kind}"): 4 for state in ("closed", "open") for kind in HANDLE_STYLES
+    }
+    cabinet_handles = {
+        kind: next(
+            h for p in resolve_object(f"cabinet_{kind}_hinge_left").metadata["parts"] for h in p["handles"]
+        )
+        for kind in HANDLE_STYLES
+    }
+    for row in rows:
+        category, seed, overrides = parse_procedural_name(row["object"])
+        assert category in SPLIT_CATEGORIES["val"] and split_of_seed(seed) == "val"
+        kind = row["cell"].split("=")[1]
+        assert overrides == {"handle_type": HANDLE_STYLES[kind]}
+        (handle,) = [h for p in resolve_object(row["object"]).metadata["parts"] for h in p["handles"]]
+        assert handle["type"] == HANDLE_STYLES[kind]
+        assert handle["length"] != cabinet_handles[kind]["length"], row["name"]
+        scenario = load_scenario(HANDLES_DIR / f"{row['name']}.yaml")
+        assert scenario.object.name == row["object"]
+
+
 def _assert_inside_frame(mask: np.ndarray) -> None:
     assert mask.mean() > 0.03, "the object covers almost none of the image"
     border = np.concatenate([mask[0], mask[-1], mask[:, 0], mask[:, -1]])
     assert border.mean() < 0.05, "the object is cut by the image border"
 
 
-@pytest.mark.parametrize("path", SCENES + DEV_SCENES, ids=lambda p: f"{p.parent.name}/{p.stem}")
+@pytest.mark.parametrize(
+    "path", SCENES + DEV_SCENES + HANDLES_SCENES, ids=lambda p: f"{p.parent.name}/{p.stem}"
+)
 def test_scene_renders_its_object_inside_the_frame(path):
     scenario = load_scenario(path)
     camera = scenario.cameras["camera0"]
@@ -183,7 +212,7 @@ def _object_penetrations(path) -> list[tuple[str, str]]:
 def test_open_parts_stand_clear_of_the_robot():
     """The robot's base stands MIN_BASE_CLEARANCE past the front of the object as posed, its
     open parts included, in every scene of both suites; so no open door starts inside the arm."""
-    for path in [*SCENES, *DEV_SCENES, *TURNED_SCENES]:
+    for path in [*SCENES, *DEV_SCENES, *TURNED_SCENES, *HANDLES_SCENES]:
         scenario = load_scenario(path)
         metadata = resolve_object(scenario.object.name).metadata
         bbox_O = posed_bbox(metadata, scenario.object.joint_positions)  # x is unchanged by a turn
@@ -200,7 +229,7 @@ def test_no_open_part_starts_inside_the_robot_or_its_support():
     the 8 open toaster ovens started with the door 1–17 mm inside the table, which shut it."""
     overlapping = {
         path.name: pairs
-        for path in [*SCENES, *DEV_SCENES, *TURNED_SCENES]
+        for path in [*SCENES, *DEV_SCENES, *TURNED_SCENES, *HANDLES_SCENES]
         if (path.name.startswith("open") or path in TURNED_SCENES) and (pairs := _object_penetrations(path))
     }
     assert overlapping == {}

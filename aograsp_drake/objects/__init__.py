@@ -12,6 +12,7 @@ from aograsp_drake.objects.library import (
     list_named_objects,
     make_named_object,
     make_object,
+    parse_procedural_name,
     resolve_object,
     spec_for,
 )
@@ -31,6 +32,7 @@ __all__ = [
     "list_named_objects",
     "make_named_object",
     "make_object",
+    "parse_procedural_name",
     "resolve_object",
     "spec_for",
 ]

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
+import re
 
 from aograsp_drake import paths
 from aograsp_drake.objects import categories, external
@@ -208,20 +210,49 @@ def make_named_object(name: str) -> ObjectSpec:
 # ----------------------------------------------------------------------------------------
 # Files
 # ----------------------------------------------------------------------------------------
-def spec_for(name: str) -> ObjectSpec:
-    """The spec behind a real-world name or "<Category>:<seed>"."""
-    if ":" in name:
-        category, seed = name.split(":", 1)
-        if not seed.strip().isdigit():
+def _override_value(text: str):
+    """A parameter value as written in an object name: a number if it reads as one."""
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def parse_procedural_name(name: str) -> tuple[str, int, dict]:
+    """(category, seed, overrides) of "<Category>:<seed>" or
+    "<Category>:<seed>:<parameter>=<value>[,<parameter>=<value>...]" (e.g.
+    "Microwave:100000:handle_type=hold_textured": that instance with another handle)."""
+    category, _, rest = name.partition(":")
+    seed, _, assignments = rest.partition(":")
+    if not seed.strip().isdigit():
+        raise ValueError(f"{name!r}: the seed after the colon must be a non-negative integer, got {seed!r}")
+    overrides = {}
+    for assignment in assignments.split(",") if assignments else []:
+        key, equals, value = assignment.partition("=")
+        if not equals or not key.strip() or not value.strip():
             raise ValueError(
-                f"{name!r}: the seed after the colon must be a non-negative integer, got {seed!r}"
+                f"{name!r}: after the seed come parameter overrides <name>=<value>, "
+                f"comma-separated; got {assignment!r}"
             )
-        return make_object(category, int(seed))
+        overrides[key.strip()] = _override_value(value.strip())
+    return category, int(seed), overrides
+
+
+def spec_for(name: str) -> ObjectSpec:
+    """The spec behind a real-world name or a procedural one (`parse_procedural_name`)."""
+    if ":" in name:
+        category, seed, overrides = parse_procedural_name(name)
+        return make_object(category, seed, **overrides)
     return make_named_object(name)
 
 
 def cache_name(name: str) -> str:
-    return name.replace(":", "_")
+    """The cache folder of an object name: ":" spelled "_"; a name with characters a file URI
+    would escape (an override's "=") has them spelled "-" and a hash of the name appended, so
+    two names never share a folder."""
+    plain = name.replace(":", "_")
+    safe = re.sub(r"[^A-Za-z0-9_.-]", "-", plain)
+    return plain if safe == plain else f"{safe}-{hashlib.sha1(name.encode()).hexdigest()[:8]}"
 
 
 def resolve_object(name: str) -> ObjectFiles:

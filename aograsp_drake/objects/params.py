@@ -137,7 +137,12 @@ def sample_handle(
     P = P.child(prefix)
     if kind == "none":
         return None
-    ranges = (_HARD_HANDLE_RANGES if hard else _HANDLE_RANGES)[kind]
+    table = _HARD_HANDLE_RANGES if hard else _HANDLE_RANGES
+    if kind not in table:  # Only an override can name one (the drawn types are in the table).
+        raise ValueError(
+            f"{prefix}_type {kind!r} is not a handle style here; one of {sorted(table)} or 'none'"
+        )
+    ranges = table[kind]
     dims = {key: P.uniform(f"{prefix}_{key}", *bounds) for key, bounds in ranges.items()}
     if max_length is not None and "length" in dims:
         dims["length"] = round(min(dims["length"], max_length), 4)

@@ -1,5 +1,5 @@
 # Procedural development suite scene open_down_6: open state, cell hinge=down.
-# Written by `python -m aograsp_drake.scenes make-suite procedural --turned`; edit the generator, not this file.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --scenes-per-cell 8 --turned`; edit the generator, not this file.
 random_seed: 1525331521
 object:
   name: Microwave:100001

@@ -1,5 +1,5 @@
 # Procedural development suite scene open_down_7: open state, cell hinge=down.
-# Written by `python -m aograsp_drake.scenes make-suite procedural --turned`; edit the generator, not this file.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --scenes-per-cell 8 --turned`; edit the generator, not this file.
 random_seed: 2059603554
 object:
   name: Safe:100001

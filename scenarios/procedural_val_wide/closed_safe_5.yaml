@@ -1,5 +1,5 @@
 # Procedural development suite scene closed_safe_5: closed state, cell category=Safe.
-# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --seed 7 --scenes-per-cell 8 --instances 4`; edit the generator, not this file.
 random_seed: 1412530412
 object:
   name: Safe:100001

@@ -1,5 +1,5 @@
 # Procedural development suite scene open_box_5: open state, cell category=Box.
-# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --seed 7 --scenes-per-cell 8 --instances 4`; edit the generator, not this file.
 random_seed: 1966312124
 object:
   name: Box:100001

@@ -1,5 +1,5 @@
 # Procedural development suite scene open_dishwasher_3: open state, cell category=Dishwasher.
-# Written by `python -m aograsp_drake.scenes make-suite procedural`; edit the generator, not this file.
+# Written by `python -m aograsp_drake.scenes make-suite procedural --seed 7 --scenes-per-cell 8 --instances 4`; edit the generator, not this file.
 random_seed: 1725530382
 object:
   name: Dishwasher:100003
