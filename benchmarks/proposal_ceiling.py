@@ -29,10 +29,7 @@ import json
 import sys
 from pathlib import Path
 
-from rich.progress import Progress
-
-from aograsp_drake.atomic_io import atomic_write_bytes
-from aograsp_drake.eval.realworld import load_suite
+from _scene_rows import run_scene_rows, suite_rows
 
 # How long the first attempt may take to reach the close (s, simulated): the pre-grasp move
 # and the approach take about 4 s.
@@ -129,35 +126,12 @@ def main(argv=None) -> int:
 
     from aograsp_drake.scenario import load_scenario
 
-    done = {}
-    if args.out.is_file():
-        lines = args.out.read_text().splitlines()
-        for line in lines:
-            try:  # a run killed mid-line leaves a partial last line: that scene runs again
-                row = json.loads(line)
-            except json.JSONDecodeError:
-                continue
-            done[row["scene"]] = row
-        if len(done) < len(lines):  # drop the partial line before appending after it
-            atomic_write_bytes(args.out, "".join(json.dumps(r) + "\n" for r in done.values()).encode())
-    names = [row["name"] for row in load_suite(args.suite)]
-    if args.scenes:
-        wanted = set(args.scenes.split(","))
-        unknown = sorted(wanted - set(names))
-        if unknown:
-            parser.error(f"--scenes: not in {args.suite}: {', '.join(unknown)}")
-        names = [n for n in names if n in wanted]
-    with Progress(transient=True) as progress, args.out.open("a") as out:
-        task = progress.add_task("scenes", total=len(names), completed=len(done))
-        for name in names:
-            if name in done:
-                continue
-            scenario = load_scenario(args.suite / f"{name}.yaml", [f"policy.name={args.policy}", *args.set])
-            row = dict(scene=name, policy=args.policy, **scene_ceiling(scenario))
-            out.write(json.dumps(row) + "\n")
-            out.flush()
-            done[name] = row
-            progress.advance(task)
+    def scene_row(name: str) -> dict:
+        scenario = load_scenario(args.suite / f"{name}.yaml", [f"policy.name={args.policy}", *args.set])
+        return dict(policy=args.policy, **scene_ceiling(scenario))
+
+    names = [row["name"] for row in suite_rows(parser, args.suite, args.scenes)]
+    done = run_scene_rows(args.out, names, scene_row)
     arm = {}
     if args.episodes:
         arm = {

@@ -7,8 +7,9 @@ from conftest import REPO_ROOT
 
 from aograsp_drake.vocabulary import TRIAL_OUTCOMES
 
-sys.path.insert(0, str(REPO_ROOT))  # benchmarks/ is a folder of scripts, not an installed package
-from benchmarks.proposal_ceiling import main, summarize  # noqa: E402
+# benchmarks/ is a folder of scripts run as `python benchmarks/NAME.py`, not an installed package.
+sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+from proposal_ceiling import main, summarize  # noqa: E402
 
 
 def test_summary_separates_the_grasp_choice_from_the_execution():
