@@ -1,7 +1,9 @@
 """Shared by the per-scene quality benchmarks (`proposal_ceiling.py`, `pull_direction.py`): the
-scenes of a suite to run, and a JSON-lines file of one row per scene that a killed run resumes."""
+scenes of a suite to run, an episode run until the planner has its proposals, and a JSON-lines
+file of one row per scene that a killed run resumes."""
 
 import json
+import types
 from collections.abc import Callable
 from pathlib import Path
 
@@ -50,3 +52,36 @@ def run_scene_rows(out: Path, names: list[str], scene_row: Callable[[str], dict]
             done[name] = row
             progress.advance(task)
     return done
+
+
+def run_to_proposals(scenario, time_limit: float) -> types.SimpleNamespace:
+    """The scenario's episode, simulated until the planner has perceived (or `time_limit` s of
+    simulated time): its simulator, context, diagram, planner, plant (and context), and the
+    proposals as the planner took them (the proposer follows the camera, and the arm moves into
+    its view after the perception). `plan()` evaluates the planner's plan now."""
+    from aograsp_drake.diagram import MakeEpisodeDiagram
+    from aograsp_drake.episode import MakeEpisodeSimulator
+    from aograsp_drake.systems.grasp_planner import Phase
+
+    diagram = MakeEpisodeDiagram(scenario)
+    simulator = MakeEpisodeSimulator(scenario, diagram)
+    context = simulator.get_mutable_context()
+    planner = diagram.GetSubsystemByName("planner")
+    proposer = diagram.GetSubsystemByName("grasp_proposer")
+    plant = diagram.GetSubsystemByName("station").GetSubsystemByName("plant")
+
+    def plan():
+        return planner.GetOutputPort("plan").Eval(planner.GetMyContextFromRoot(context))
+
+    simulator.Initialize()
+    while plan().phase == Phase.PERCEIVE and context.get_time() < time_limit:
+        simulator.AdvanceTo(context.get_time() + 0.01)
+    return types.SimpleNamespace(
+        simulator=simulator,
+        context=context,
+        diagram=diagram,
+        plant=plant,
+        plant_context=plant.GetMyContextFromRoot(context),
+        proposals=proposer.GetOutputPort("grasp_proposals").Eval(proposer.GetMyContextFromRoot(context)),
+        plan=plan,
+    )

@@ -29,7 +29,7 @@ import json
 import sys
 from pathlib import Path
 
-from _scene_rows import run_scene_rows, suite_rows
+from _scene_rows import run_scene_rows, run_to_proposals, suite_rows
 
 # How long the first attempt may take to reach the close (s, simulated): the pre-grasp move
 # and the approach take about 4 s.
@@ -38,38 +38,22 @@ CLOSE_BY = 8.0
 
 def scene_ceiling(scenario) -> dict:
     """The proposals, the executed grasp and their floating outcomes for one scenario."""
-    from aograsp_drake.diagram import MakeEpisodeDiagram
-    from aograsp_drake.episode import MakeEpisodeSimulator
     from aograsp_drake.floating_gripper import FloatingGripperLab
     from aograsp_drake.plant_assembly import OBJECT
     from aograsp_drake.station import resolve_scenario_object
     from aograsp_drake.systems.grasp_planner import Phase
 
     object_files = resolve_scenario_object(scenario)
-    diagram = MakeEpisodeDiagram(scenario)
-    simulator = MakeEpisodeSimulator(scenario, diagram)
-    context = simulator.get_mutable_context()
-    planner = diagram.GetSubsystemByName("planner")
-    proposer = diagram.GetSubsystemByName("grasp_proposer")
-    plant = diagram.GetSubsystemByName("station").GetSubsystemByName("plant")
-    plant_context = plant.GetMyContextFromRoot(context)
+    episode = run_to_proposals(scenario, CLOSE_BY)
+    plant, context = episode.plant, episode.context
     X_WO = plant.EvalBodyPoseInWorld(
-        plant_context, plant.GetBodyByName("base", plant.GetModelInstanceByName(OBJECT))
+        episode.plant_context, plant.GetBodyByName("base", plant.GetModelInstanceByName(OBJECT))
     )
-    simulator.Initialize()
-
-    def plan_now():
-        return planner.GetOutputPort("plan").Eval(planner.GetMyContextFromRoot(context))
-
-    # The proposals as the planner took them: the proposer follows the camera, and the arm
-    # moves into its view after the perception.
-    while plan_now().phase == Phase.PERCEIVE and context.get_time() < CLOSE_BY:
-        simulator.AdvanceTo(context.get_time() + 0.01)
-    proposals = proposer.GetOutputPort("grasp_proposals").Eval(proposer.GetMyContextFromRoot(context))
-    plan = plan_now()
+    proposals = episode.proposals
+    plan = episode.plan()
     while plan.phase not in (Phase.CLOSE, Phase.DONE) and context.get_time() < CLOSE_BY:
-        simulator.AdvanceTo(context.get_time() + 0.1)
-        plan = plan_now()
+        episode.simulator.AdvanceTo(context.get_time() + 0.1)
+        plan = episode.plan()
     lab = FloatingGripperLab(object_files, joint_positions=dict(scenario.object.joint_positions))
 
     def floating(X_WG) -> str:

@@ -21,10 +21,12 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from _scene_rows import run_scene_rows, suite_rows
+from _scene_rows import run_scene_rows, run_to_proposals, suite_rows
 
 # m: a grasp point farther than this from every object geometry is on no part.
 ON_PART = 0.01
+# s (simulated) by which the planner has perceived: it starts the pre-grasp move within 1 s.
+PERCEIVE_BY = 4.0
 # |cosine| above which the pull's start is decisive (about 73 degrees or less from the line).
 DECISIVE = 0.3
 
@@ -34,23 +36,10 @@ def opening_cosines(scenario) -> list[float | None]:
     direction at its grasp point; None where the point is on a fixed body or on no part."""
     from pydrake.multibody.tree import JacobianWrtVariable
 
-    from aograsp_drake.diagram import MakeEpisodeDiagram
-    from aograsp_drake.episode import MakeEpisodeSimulator
     from aograsp_drake.plant_assembly import OBJECT
-    from aograsp_drake.systems.grasp_planner import Phase
 
-    diagram = MakeEpisodeDiagram(scenario)
-    simulator = MakeEpisodeSimulator(scenario, diagram)
-    context = simulator.get_mutable_context()
-    planner = diagram.GetSubsystemByName("planner")
-    proposer = diagram.GetSubsystemByName("grasp_proposer")
-    plant = diagram.GetSubsystemByName("station").GetSubsystemByName("plant")
-    plant_context = plant.GetMyContextFromRoot(context)
-    simulator.Initialize()
-    # The proposals as the planner took them (the arm moves into the camera's view after).
-    while planner.GetOutputPort("plan").Eval(planner.GetMyContextFromRoot(context)).phase == Phase.PERCEIVE:
-        simulator.AdvanceTo(context.get_time() + 0.01)
-    proposals = proposer.GetOutputPort("grasp_proposals").Eval(proposer.GetMyContextFromRoot(context))
+    episode = run_to_proposals(scenario, PERCEIVE_BY)
+    plant, plant_context, proposals = episode.plant, episode.plant_context, episode.proposals
     query = plant.get_geometry_query_input_port().Eval(plant_context)
     inspector = query.inspector()
     instance = plant.GetModelInstanceByName(OBJECT)

@@ -71,3 +71,15 @@ def library_object_scenario(object_name: str, joint_positions=None):
     front = resolve_object(object_name).metadata["bbox"]["max"][0]
     scenario.robot.base_pose = make_transform([front + ROBOT_STANDOFF, 0.0, 0.0], rpy_deg=[0.0, 0.0, 180.0])
     return scenario
+
+
+def one_scene_suite(tmp_path: Path, name: str, suite: str = "procedural_val") -> Path:
+    """A suite folder holding one scene of a committed suite (its YAML and suite.csv row)."""
+    source = REPO_ROOT / "scenarios" / suite
+    rows = (source / "suite.csv").read_text().splitlines()
+    (row,) = [r for r in rows[1:] if r.split(",")[0] == name]
+    folder = tmp_path / "suite"
+    folder.mkdir()
+    (folder / "suite.csv").write_text(f"{rows[0]}\n{row}\n")
+    (folder / f"{name}.yaml").write_text((source / f"{name}.yaml").read_text())
+    return folder

@@ -3,7 +3,7 @@
 import json
 import sys
 
-from conftest import REPO_ROOT
+from conftest import REPO_ROOT, one_scene_suite
 
 from aograsp_drake.vocabulary import TRIAL_OUTCOMES
 
@@ -46,11 +46,7 @@ def test_summary_separates_the_grasp_choice_from_the_execution():
 def test_one_scene_end_to_end_and_resume(tmp_path):
     """One development scene: the executed grasp and every proposal get a floating outcome; a
     second run with the same output file does not run the scene again."""
-    suite = tmp_path / "suite"
-    suite.mkdir()
-    source = REPO_ROOT / "scenarios" / "procedural_val"
-    (suite / "suite.csv").write_text("name,state,cell,object\nclosed_safe_0,closed,category=Safe,Safe\n")
-    (suite / "closed_safe_0.yaml").write_text((source / "closed_safe_0.yaml").read_text())
+    suite = one_scene_suite(tmp_path, "closed_safe_0")
     out = tmp_path / "ceiling.jsonl"
     assert main(["--suite", str(suite), "--out", str(out)]) == 0
     (row,) = [json.loads(line) for line in out.read_text().splitlines()]

@@ -4,7 +4,7 @@ opening direction."""
 import json
 import sys
 
-from conftest import REPO_ROOT
+from conftest import REPO_ROOT, one_scene_suite
 
 # benchmarks/ is a folder of scripts run as `python benchmarks/NAME.py`, not an installed package.
 sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
@@ -35,11 +35,7 @@ def test_a_closed_door_is_pulled_open(tmp_path):
     """One development scene, a closed safe: its proposals lie on the door or its handle, or on
     the fixed body, and the top one's pull starts the opening way (a closed door seen from the
     front is pulled along its outward normal); a second run resumes without running it again."""
-    suite = tmp_path / "suite"
-    suite.mkdir()
-    source = REPO_ROOT / "scenarios" / "procedural_val"
-    (suite / "suite.csv").write_text("name,state,cell,object\nclosed_safe_0,closed,category=Safe,Safe\n")
-    (suite / "closed_safe_0.yaml").write_text((source / "closed_safe_0.yaml").read_text())
+    suite = one_scene_suite(tmp_path, "closed_safe_0")
     out = tmp_path / "pull.jsonl"
     assert main(["--suite", str(suite), "--out", str(out)]) == 0
     (row,) = [json.loads(line) for line in out.read_text().splitlines()]
