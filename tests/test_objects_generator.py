@@ -255,11 +255,12 @@ def test_a_procedural_name_carries_parameter_overrides():
     replaced (numbers read as numbers); a malformed assignment or a handle style the table
     lacks is refused by name."""
     assert parse_procedural_name("Microwave:100000") == ("Microwave", 100000, {})
-    assert parse_procedural_name("Microwave:7:handle_type=hold_textured,width=0.5") == (
+    assert parse_procedural_name("Microwave:7:handle_type=hold_textured,width=0.5,shelves=2,dial=false") == (
         "Microwave",
         7,
-        {"handle_type": "hold_textured", "width": 0.5},
+        {"handle_type": "hold_textured", "width": 0.5, "shelves": 2, "dial": False},
     )
+    assert spec_for("Microwave:7:dial=false").params["dial"] is False
     held = spec_for("Microwave:7:handle_type=hold_textured")
     assert [h.type for h in held.handles] == ["hold_textured"]
     plain = spec_for("Microwave:7")

@@ -211,11 +211,16 @@ def make_named_object(name: str) -> ObjectSpec:
 # Files
 # ----------------------------------------------------------------------------------------
 def _override_value(text: str):
-    """A parameter value as written in an object name: a number if it reads as one."""
-    try:
-        return float(text)
-    except ValueError:
-        return text
+    """A parameter value as written in an object name: true/false, an integer, a number, or
+    else the text itself (a flag drawn as a bool must not receive the truthy text "false")."""
+    if text.lower() in ("true", "false"):
+        return text.lower() == "true"
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
 
 
 def parse_procedural_name(name: str) -> tuple[str, int, dict]:
