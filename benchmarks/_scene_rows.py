@@ -56,7 +56,7 @@ def run_scene_rows(out: Path, names: list[str], scene_row: Callable[[str], dict]
 
 def run_to_proposals(scenario, time_limit: float) -> types.SimpleNamespace:
     """The scenario's episode, simulated until the planner has perceived (or `time_limit` s of
-    simulated time): its simulator, context, diagram, planner, plant (and context), and the
+    simulated time): its simulator, context, plant (and context), and the
     proposals as the planner took them (the proposer follows the camera, and the arm moves into
     its view after the perception). `plan()` evaluates the planner's plan now."""
     from aograsp_drake.diagram import MakeEpisodeDiagram
@@ -79,7 +79,6 @@ def run_to_proposals(scenario, time_limit: float) -> types.SimpleNamespace:
     return types.SimpleNamespace(
         simulator=simulator,
         context=context,
-        diagram=diagram,
         plant=plant,
         plant_context=plant.GetMyContextFromRoot(context),
         proposals=proposer.GetOutputPort("grasp_proposals").Eval(proposer.GetMyContextFromRoot(context)),

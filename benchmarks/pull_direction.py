@@ -48,6 +48,8 @@ def opening_cosines(scenario) -> list[float | None]:
         for j in plant.GetJointIndices(instance)
         if plant.get_joint(j).num_velocities() == 1
     ]
+    if not velocity_starts:  # an object without a movable joint: every point is on a fixed body
+        return [None] * len(proposals)
     cosines = []
     for proposal in proposals:
         p_WP = proposal.p_WPoint
@@ -59,7 +61,7 @@ def opening_cosines(scenario) -> list[float | None]:
             key=lambda pair: pair[0],
             default=None,
         )
-        if nearest is None or nearest[1].model_instance() != instance or not velocity_starts:
+        if nearest is None or nearest[1].model_instance() != instance:
             cosines.append(None)
             continue
         body = nearest[1]
