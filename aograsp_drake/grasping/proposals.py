@@ -32,8 +32,10 @@ from aograsp_drake.settings_checks import range_problems
 RANKING = "score_x_quality"
 RANKINGS = (RANKING, "score")
 # Wider than a handle's protrusion (2-4 cm), so the mean normal around a point on the handle
-# is dominated by the door or drawer front behind it.
-PART_NORMAL_RADIUS = 0.05
+# is dominated by the door or drawer front behind it; 8 cm rather than 5 starts more pulls the
+# opening way on the validation suites (README, "tried" table of 2026-12-22), 12 cm too often
+# averages across an open door's edge.
+PART_NORMAL_RADIUS = 0.08
 # An alternative grasp approaches at least this far (20°) from the grasps already offered at
 # its point: the camera-ray option of a face seen head-on is the normal approach again.
 _DISTINCT_APPROACH_COS = float(np.cos(np.deg2rad(20.0)))
