@@ -11,8 +11,10 @@ import numpy as np
 import pytest
 import trimesh
 
+import aograsp_drake.objects as objects_package
 from aograsp_drake.objects import (
     CATEGORIES,
+    GENERATOR_VERSION,
     list_named_objects,
     make_named_object,
     make_object,
@@ -22,6 +24,7 @@ from aograsp_drake.objects import (
 )
 from aograsp_drake.objects import geometry as geo
 from aograsp_drake.objects.library import cache_name
+from aograsp_drake.objects.params import generator_cache_key, source_digest
 from aograsp_drake.objects.parts import gravity_torque, rotate_about_axis
 from aograsp_drake.objects.writer import METADATA_FILE, MODEL_FILE, metadata, object_files
 
@@ -341,6 +344,22 @@ def test_resolve_object_caches_atomically(tmp_path, monkeypatch):
     } == object_files(make_object("Safe", 7)), "other processes wrote the same bytes"
     leftovers = [p for p in files.model_path.parents[1].iterdir() if p.name.startswith(".")]
     assert leftovers == []
+
+
+def test_the_object_cache_is_keyed_by_the_generators_code(tmp_path, monkeypatch):
+    """An edit to the generator's code must not be served objects an older version cached."""
+    source = Path(objects_package.__file__).parent
+    copy = tmp_path / "generator"
+    copy.mkdir()
+    for path in source.glob("*.py"):
+        (copy / path.name).write_bytes(path.read_bytes())
+    assert source_digest(copy) == source_digest(source)
+    (copy / "parts.py").write_bytes((copy / "parts.py").read_bytes() + b"\n# an edit\n")
+    assert source_digest(copy) != source_digest(source)
+
+    monkeypatch.setenv("AOGRASP_CACHE", str(tmp_path / "cache"))
+    folder = resolve_object("Box:2").model_path.parent
+    assert folder.parent.name == generator_cache_key() == f"{GENERATOR_VERSION}-{source_digest(source)}"
 
 
 def test_generating_objects_never_imports_pydrake():

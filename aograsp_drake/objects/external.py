@@ -29,7 +29,7 @@ import trimesh
 from aograsp_drake import paths
 from aograsp_drake.objects import geometry as geo
 from aograsp_drake.objects.files import ObjectFiles, write_directory_atomically
-from aograsp_drake.objects.params import GENERATOR_VERSION
+from aograsp_drake.objects.params import generator_cache_key
 
 EXTERNAL_VERSION = "1"
 DEFAULT_DENSITY = 500.0
@@ -286,7 +286,7 @@ def load_model(model_path, metadata_path=None, name=None):
         raise ValueError(f"{model_path}: an SDFormat model needs a metadata JSON")
     _, links, joints = parse_urdf(model_path)
     key = _hash_files([model_path])
-    final = paths.cache_dir("objects", "external") / f"{name}-{key}"
+    final = paths.cache_dir("objects", "external", generator_cache_key()) / f"{name}-{key}"
 
     def write(directory):
         meta = derive_metadata(name, links, joints, model_path.parent)
@@ -320,7 +320,7 @@ def load_partnet_mobility(folder, name=None, yaw_deg=0.0, decomposition="auto", 
     name = name or f"partnet_{folder.name}"
     meshes = [p for p in folder.rglob("*") if p.suffix.lower() in (".obj", ".stl", ".dae")]
     key = _hash_files([urdf] + meshes) + f"-{decomposition}-{yaw_deg:g}"
-    final = paths.cache_dir("objects", "external", GENERATOR_VERSION) / f"{name}-{key}"
+    final = paths.cache_dir("objects", "external", generator_cache_key()) / f"{name}-{key}"
 
     def write(directory):
         _write_partnet(folder, urdf, name, directory, yaw_deg, decomposition, density)

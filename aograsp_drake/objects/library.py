@@ -10,7 +10,7 @@ import re
 from aograsp_drake import paths
 from aograsp_drake.objects import categories, external
 from aograsp_drake.objects.files import ObjectFiles, write_directory_atomically
-from aograsp_drake.objects.params import GENERATOR_VERSION, Params, rng_for
+from aograsp_drake.objects.params import Params, generator_cache_key, rng_for
 from aograsp_drake.objects.spec import ObjectSpec
 from aograsp_drake.objects.writer import METADATA_FILE, MODEL_FILE, object_files, write_files
 
@@ -265,7 +265,7 @@ def resolve_object(name: str) -> ObjectFiles:
     an existing path: a URDF/SDF (metadata JSON beside it, or derived from a URDF) or a
     PartNet-Mobility-style folder (see `objects.external`).
 
-    Generated on first use into `paths.cache_dir("objects", GENERATOR_VERSION, name)` (with
+    Generated on first use into `paths.cache_dir("objects", generator_cache_key(), name)` (with
     ":" spelled "_"). Writing goes to a temporary sibling directory renamed into place, so
     concurrent processes never see half-written files.
     """
@@ -273,7 +273,7 @@ def resolve_object(name: str) -> ObjectFiles:
         if os.path.isdir(name):
             return external.load_partnet_mobility(name)
         return external.load_model(name)
-    root = paths.cache_dir("objects", GENERATOR_VERSION)
+    root = paths.cache_dir("objects", generator_cache_key())
     final = root / cache_name(name)
     write_directory_atomically(
         final,

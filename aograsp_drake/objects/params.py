@@ -2,13 +2,32 @@
 
 from __future__ import annotations
 
+import functools
+import hashlib
 import zlib
+from pathlib import Path
 
 import numpy as np
 
 from aograsp_drake.objects.parts import HandleDesign
 
 GENERATOR_VERSION = "1"
+
+
+def source_digest(folder: Path) -> str:
+    """A short hash of every Python source file in `folder` (names and bytes)."""
+    digest = hashlib.sha1()
+    for path in sorted(Path(folder).glob("*.py")):
+        digest.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
+    return digest.hexdigest()[:10]
+
+
+@functools.cache
+def generator_cache_key() -> str:
+    """The folder name generated objects are cached under: `GENERATOR_VERSION` (which also
+    seeds the draws, so bumping it changes every object) and a digest of this package's code,
+    so an edit to the code that writes objects is never served files an older one wrote."""
+    return f"{GENERATOR_VERSION}-{source_digest(Path(__file__).parent)}"
 
 
 def rng_for(category: str, seed: int) -> np.random.Generator:
