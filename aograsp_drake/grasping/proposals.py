@@ -33,8 +33,8 @@ RANKING = "score_x_quality"
 RANKINGS = (RANKING, "score")
 # Wider than a handle's protrusion (2-4 cm), so the mean normal around a point on the handle
 # is dominated by the door or drawer front behind it; 8 cm rather than 5 starts more pulls the
-# opening way on the validation suites (README, "tried" table of 2026-12-22), 12 cm too often
-# averages across an open door's edge.
+# opening way on the validation suites (README, "tried" table of 2026-12-22); at 12 cm some
+# open doors' pulls start the closing way instead.
 PART_NORMAL_RADIUS = 0.08
 # An alternative grasp approaches at least this far (20°) from the grasps already offered at
 # its point: the camera-ray option of a face seen head-on is the normal approach again.

@@ -17,7 +17,6 @@ Pure Python (no pydrake).
 
 from __future__ import annotations
 
-import hashlib
 import json
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -28,7 +27,7 @@ import trimesh
 
 from aograsp_drake import paths
 from aograsp_drake.objects import geometry as geo
-from aograsp_drake.objects.files import ObjectFiles, write_directory_atomically
+from aograsp_drake.objects.files import ObjectFiles, hash_files, write_directory_atomically
 from aograsp_drake.objects.params import generator_cache_key
 
 EXTERNAL_VERSION = "1"
@@ -261,14 +260,6 @@ def _importable(module) -> bool:
 # ----------------------------------------------------------------------------------------
 # Loaders
 # ----------------------------------------------------------------------------------------
-def _hash_files(paths_) -> str:
-    digest = hashlib.sha256()
-    for path in sorted(paths_):
-        digest.update(str(path.name).encode())
-        digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
-
-
 def load_model(model_path, metadata_path=None, name=None):
     """ObjectFiles for a user's URDF/SDF; metadata from `metadata_path` or derived (URDF)."""
     model_path = Path(model_path).resolve()
@@ -285,7 +276,7 @@ def load_model(model_path, metadata_path=None, name=None):
     if model_path.suffix.lower() != ".urdf":
         raise ValueError(f"{model_path}: an SDFormat model needs a metadata JSON")
     _, links, joints = parse_urdf(model_path)
-    key = _hash_files([model_path])
+    key = hash_files([model_path])
     final = paths.cache_dir("objects", "external", generator_cache_key()) / f"{name}-{key}"
 
     def write(directory):
@@ -319,7 +310,7 @@ def load_partnet_mobility(folder, name=None, yaw_deg=0.0, decomposition="auto", 
     urdf = folder / "mobility.urdf"
     name = name or f"partnet_{folder.name}"
     meshes = [p for p in folder.rglob("*") if p.suffix.lower() in (".obj", ".stl", ".dae")]
-    key = _hash_files([urdf] + meshes) + f"-{decomposition}-{yaw_deg:g}"
+    key = hash_files([urdf] + meshes) + f"-{decomposition}-{yaw_deg:g}"
     final = paths.cache_dir("objects", "external", generator_cache_key()) / f"{name}-{key}"
 
     def write(directory):

@@ -1,8 +1,9 @@
-"""An object's files on disk, and writing a directory of them atomically. No other imports
+"""An object's files on disk, their content hash, and writing a directory of them atomically. No other imports
 from the objects package: the library and the bring-your-own loaders both build on this."""
 
 from __future__ import annotations
 
+import hashlib
 import os
 import shutil
 import uuid
@@ -19,6 +20,16 @@ class ObjectFiles:
     model_path: Path  # SDFormat (or URDF for brought-in objects)
     metadata_path: Path
     metadata: dict
+
+
+def hash_files(paths) -> str:
+    """A short hash of the files' names and bytes, in sorted order: a cache key for what is
+    derived from them."""
+    digest = hashlib.sha256()
+    for path in sorted(paths):
+        digest.update(str(path.name).encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
 
 
 def write_directory_atomically(final: Path, write: Callable[[Path], None], done: Callable[[], bool]) -> None:

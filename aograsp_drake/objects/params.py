@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import functools
-import hashlib
 import zlib
 from pathlib import Path
 
 import numpy as np
 
+from aograsp_drake.objects.files import hash_files
 from aograsp_drake.objects.parts import HandleDesign
 
 GENERATOR_VERSION = "1"
@@ -16,10 +16,7 @@ GENERATOR_VERSION = "1"
 
 def source_digest(folder: Path) -> str:
     """A short hash of every Python source file in `folder` (names and bytes)."""
-    digest = hashlib.sha1()
-    for path in sorted(Path(folder).glob("*.py")):
-        digest.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
-    return digest.hexdigest()[:10]
+    return hash_files(Path(folder).glob("*.py"))
 
 
 @functools.cache
