@@ -31,6 +31,11 @@ from aograsp_drake.objects.viewpoints import (
 )
 
 SCENES_PER_CELL = 8
+# An open scene's joints stay this far (rad, m) below their upper limits: 1.5 times the task's
+# default success thresholds (`TaskConfig`: 10°, 5 cm), so that a success never needs the part
+# driven into its stop. Before 2026-12-25 open states were drawn up to the limit, and 10 of the
+# real-world-style suite's 64 open scenes (a drawer 5 mm from its stop) could not succeed.
+OPEN_STATE_HEADROOM = {"revolute": math.radians(15.0), "prismatic": 0.075}
 HANDLES = ("cylindrical", "lshaped", "smooth_hold", "textured_hold")
 HINGES = ("left", "right", "up", "down")
 MICROWAVES = ("microwave_a", "microwave_b")
@@ -186,7 +191,11 @@ def _scene_specs(
         for i in range(scenes_per_cell):
             object_name = names[i % len(names)]
             metadata = resolve_object(object_name).metadata
-            joints = sample_open_joint_state(metadata, rng) if state == "open" else {}
+            joints = (
+                sample_open_joint_state(metadata, rng, headroom=OPEN_STATE_HEADROOM)
+                if state == "open"
+                else {}
+            )
             bbox_O = posed_bbox(metadata, joints)
             closed_bbox_O = np.array([metadata["bbox"]["min"], metadata["bbox"]["max"]], float)
             roll = _hinge_roll_deg(metadata, cell) if turned else 0.0

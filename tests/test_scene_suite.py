@@ -12,11 +12,12 @@ from conftest import REPO_ROOT
 from aograsp_drake.datagen.splits import SPLIT_CATEGORIES, split_of_seed
 from aograsp_drake.objects import parse_procedural_name, resolve_object
 from aograsp_drake.objects.viewpoints import box_corners, posed_bbox
-from aograsp_drake.scenario import load_scenario
+from aograsp_drake.scenario import TaskConfig, load_scenario
 from aograsp_drake.scene_suite import (
     HANDLE_STYLES,
     MAX_TOP_HEIGHT,
     MIN_BASE_CLEARANCE,
+    OPEN_STATE_HEADROOM,
     TABLE_HEIGHT,
 )
 from aograsp_drake.scenes import main as scenes_main
@@ -219,6 +220,28 @@ def test_open_parts_stand_clear_of_the_robot():
         p_WO = scenario.object.pose.GetDeterministicValue().translation()
         base_x = scenario.robot.base_pose.GetDeterministicValue().translation()[0]
         assert base_x - (bbox_O[1, 0] + p_WO[0]) >= MIN_BASE_CLEARANCE - 1e-3, path.name
+
+
+WIDE_SCENES = sorted((REPO_ROOT / "scenarios" / "procedural_val_wide").glob("*.yaml"))
+
+
+def test_every_open_scene_can_open_its_parts_by_the_success_threshold():
+    """Each opened joint of every suite's scenes is at least 1.5 times the task's success
+    threshold below its upper limit. Before, open states were drawn up to the limit: 10 of the
+    real-world-style suite's 64 open scenes (a drawer 5 mm from its stop, a right-hinged door
+    0.6° from it) could not succeed whatever the arm did."""
+    task = TaskConfig()
+    threshold = {"revolute": np.radians(task.revolute_success_deg), "prismatic": task.prismatic_success_m}
+    assert pytest.approx({kind: 1.5 * value for kind, value in threshold.items()}) == OPEN_STATE_HEADROOM
+    short = {}  # 1e-5 below: the YAML keeps 6 decimals
+    for path in [*SCENES, *DEV_SCENES, *WIDE_SCENES, *TURNED_SCENES, *HANDLES_SCENES]:
+        scenario = load_scenario(path)
+        joints = {j["name"]: j for j in resolve_object(scenario.object.name).metadata["joints"]}
+        for name, q in scenario.object.joint_positions.items():
+            room = joints[name]["upper"] - q
+            if q > joints[name]["lower"] and room < OPEN_STATE_HEADROOM[joints[name]["type"]] - 1e-5:
+                short[f"{path.parent.name}/{path.name}"] = (name, round(room, 4))
+    assert short == {}
 
 
 def test_no_open_part_starts_inside_the_robot_or_its_support():

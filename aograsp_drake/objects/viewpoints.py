@@ -114,10 +114,12 @@ def closed_joint_state(metadata: dict) -> dict[str, float]:
 
 
 def sample_open_joint_state(
-    metadata: dict, rng: np.random.Generator, min_fraction=0.1, open_probability=0.5
+    metadata: dict, rng: np.random.Generator, min_fraction=0.1, open_probability=0.5, headroom=None
 ) -> dict[str, float]:
     """An open state: a random non-empty set of movable joints, each uniform in
-    [min_fraction, 1] of its range; the others closed."""
+    [min_fraction, 1] of its range; the others closed. `headroom` (joint type -> rad or m)
+    keeps an opened joint at least that far below its upper limit (never below its lower one):
+    one opened to its stop cannot be opened further. The same draws with or without it."""
     joints = metadata["joints"]
     state = closed_joint_state(metadata)
     if not joints:
@@ -129,7 +131,10 @@ def sample_open_joint_state(
     for joint, open_it, fraction in zip(joints, chosen, fractions):
         if open_it:
             lower, upper = joint["lower"], joint["upper"]
-            state[joint["name"]] = float(lower + fraction * (upper - lower))
+            q = lower + fraction * (upper - lower)
+            if headroom:
+                q = max(lower, min(q, upper - headroom.get(joint["type"], 0.0)))
+            state[joint["name"]] = float(q)
     return state
 
 

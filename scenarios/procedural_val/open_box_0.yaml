@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    flap_0_hinge: 2.66277
+    flap_0_hinge: 2.51443
     flap_1_hinge: 0
 robot:
   base_pose:
@@ -15,5 +15,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.42047, -0.29586, 0.99412]
+      translation: [1.42047, -0.29, 1.00412]
       rotation: !Rpy { deg: [-106.202, 0, 81.0274] }

@@ -6,13 +6,13 @@ object:
   pose:
     translation: [0, 0, 0]
   joint_positions:
-    door_0_hinge: 1.44435
+    door_0_hinge: 1.28099
 robot:
   base_pose:
-    translation: [1.3698, 0, 0]
+    translation: [1.3607, 0, 0]
     rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
 cameras:
   camera0:
     X_PB:
-      translation: [1.62882, -1.60096, 1.09962]
+      translation: [1.61906, -1.59432, 1.09853]
       rotation: !Rpy { deg: [-108.413, 0, 37.9299] }

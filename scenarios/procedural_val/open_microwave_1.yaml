@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.82444
+    door_0_hinge: 1.6324
 robot:
   base_pose:
     translation: [0.9836, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.3632, -0.42435, 0.87277]
+      translation: [1.36816, -0.39456, 0.87277]
       rotation: !Rpy { deg: [-105.526, 0, 74.3285] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.9646
+    door_0_hinge: 1.71183
 robot:
   base_pose:
     translation: [0.9023, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.47175, -0.47476, 0.88095]
+      translation: [1.47611, -0.51403, 0.88095]
       rotation: !Rpy { deg: [-101.827, 0, 67.9132] }

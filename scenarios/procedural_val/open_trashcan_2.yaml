@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.253]
   joint_positions:
-    lid_0_hinge: 1.41535
+    lid_0_hinge: 1.27791
 robot:
   base_pose:
     translation: [0.9197, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.49646, 0.19726, 1.17859]
+      translation: [1.48982, 0.19629, 1.17367]
       rotation: !Rpy { deg: [-105.783, 0, 97.3681] }

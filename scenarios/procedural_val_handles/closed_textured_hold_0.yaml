@@ -12,5 +12,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.18751, 0.22827, 0.7685]
+      translation: [1.18749, 0.22827, 0.7685]
       rotation: !Rpy { deg: [-103.379, 0, 101.316] }

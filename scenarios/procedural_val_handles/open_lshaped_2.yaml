@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.77048
+    door_0_hinge: 1.6324
 robot:
   base_pose:
     translation: [0.9816, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [0.94707, 1.09282, 0.77785]
+      translation: [0.95004, 1.11453, 0.77785]
       rotation: !Rpy { deg: [-100.147, 0, 146.151] }

@@ -6,13 +6,13 @@ object:
   pose:
     translation: [0, 0, 0]
   joint_positions:
-    door_0_hinge: 1.47321
+    door_0_hinge: 1.30893
 robot:
   base_pose:
-    translation: [1.2638, 0, 0]
+    translation: [1.2634, 0, 0]
     rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
 cameras:
   camera0:
     X_PB:
-      translation: [1.4406, -1.59593, 1.03764]
+      translation: [1.44028, -1.59576, 1.03758]
       rotation: !Rpy { deg: [-107.32, 0, 34.8613] }

@@ -6,13 +6,13 @@ object:
   pose:
     translation: [0, 0, 0]
   joint_positions:
-    door_0_hinge: 1.27072
+    door_0_hinge: 1.22063
 robot:
   base_pose:
-    translation: [1.3572, 0, 0]
+    translation: [1.3496, 0, 0]
     rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
 cameras:
   camera0:
     X_PB:
-      translation: [1.60846, -1.57878, 0.90486]
+      translation: [1.60244, -1.57593, 0.904]
       rotation: !Rpy { deg: [-103.443, 0, 38.0028] }

@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.40653, -0.72377, 0.8023]
+      translation: [1.40652, -0.72375, 0.8023]
       rotation: !Rpy { deg: [-102.417, 0, 61.0638] }

@@ -7,7 +7,7 @@ object:
     translation: [0, -0.1519, 0.50895]
     rotation: !Rpy { deg: [-90, 0, 0] }
   joint_positions:
-    door_0_hinge: 1.80363
+    door_0_hinge: 1.66122
 robot:
   base_pose:
     translation: [0.9291, 0, 0]
@@ -15,5 +15,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [0.83371, -1.02396, 0.8786]
+      translation: [0.83204, -1.02396, 0.89436]
       rotation: !Rpy { deg: [-107.32, 0, 34.8613] }

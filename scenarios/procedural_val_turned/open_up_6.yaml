@@ -7,7 +7,7 @@ object:
     translation: [0, -0.1756, 0.5646]
     rotation: !Rpy { deg: [-90, 0, 0] }
   joint_positions:
-    door_0_hinge: 1.77048
+    door_0_hinge: 1.6324
 robot:
   base_pose:
     translation: [0.9836, 0, 0]
@@ -15,5 +15,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [0.94707, 1.17054, 0.89556]
+      translation: [0.95004, 1.17054, 0.87386]
       rotation: !Rpy { deg: [-100.147, 0, 146.151] }

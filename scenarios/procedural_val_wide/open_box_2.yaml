@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    lid_0_hinge: 1.81792
+    lid_0_hinge: 1.70582
 robot:
   base_pose:
     translation: [0.9542, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.07233, 0.96515, 1.04618]
+      translation: [1.08543, 0.95429, 1.04791]
       rotation: !Rpy { deg: [-101.124, 0, 130.82] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    flap_0_hinge: 2.75823
+    flap_0_hinge: 2.59583
     flap_1_hinge: 0
     flap_2_hinge: 0
     flap_3_hinge: 1.91948
@@ -17,5 +17,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [0.9606, -0.78296, 0.798]
+      translation: [0.9606, -0.77922, 0.798]
       rotation: !Rpy { deg: [-100.619, 0, 52.0667] }

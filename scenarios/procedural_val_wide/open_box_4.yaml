@@ -7,7 +7,7 @@ object:
     translation: [0, 0, 0.35]
   joint_positions:
     flap_0_hinge: 0
-    flap_1_hinge: 2.55973
+    flap_1_hinge: 2.51443
 robot:
   base_pose:
     translation: [0.9223, 0, 0]
@@ -15,5 +15,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [0.96337, 0.77389, 0.98941]
+      translation: [0.96337, 0.77194, 0.99237]
       rotation: !Rpy { deg: [-108.777, 0, 126.244] }

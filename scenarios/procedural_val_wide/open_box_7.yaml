@@ -7,7 +7,7 @@ object:
     translation: [0, 0, 0.35]
   joint_positions:
     flap_0_hinge: 0
-    flap_1_hinge: 2.75494
+    flap_1_hinge: 2.59583
     flap_2_hinge: 0
     flap_3_hinge: 0.416182
 robot:
@@ -17,5 +17,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [0.97158, -0.28661, 0.78328]
+      translation: [0.97158, -0.29029, 0.78328]
       rotation: !Rpy { deg: [-103.18, 0, 70.6392] }

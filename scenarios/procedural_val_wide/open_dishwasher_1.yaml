@@ -6,13 +6,13 @@ object:
   pose:
     translation: [0, 0, 0]
   joint_positions:
-    door_0_hinge: 1.3798
+    door_0_hinge: 1.28099
 robot:
   base_pose:
-    translation: [1.3686, 0, 0]
+    translation: [1.3607, 0, 0]
     rotation: !Rpy { deg: [0.0, 0.0, 180.0] }
 cameras:
   camera0:
     X_PB:
-      translation: [2.10583, -1.26854, 1.02782]
+      translation: [2.0955, -1.26388, 1.0268]
       rotation: !Rpy { deg: [-105.736, 0, 53.6739] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.78555
+    door_0_hinge: 1.66122
 robot:
   base_pose:
     translation: [0.9291, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.15406, -1.02321, 0.78486]
+      translation: [1.15247, -1.03701, 0.78486]
       rotation: !Rpy { deg: [-100.918, 0, 44.8058] }

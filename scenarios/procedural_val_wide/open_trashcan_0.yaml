@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.253]
   joint_positions:
-    lid_0_hinge: 1.38547
+    lid_0_hinge: 1.27791
 robot:
   base_pose:
     translation: [0.9197, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.03232, 1.26286, 1.10822]
+      translation: [1.02879, 1.25777, 1.10422]
       rotation: !Rpy { deg: [-102.466, 0, 139.959] }

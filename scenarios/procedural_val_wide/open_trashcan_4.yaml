@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.253]
   joint_positions:
-    lid_0_hinge: 1.36433
+    lid_0_hinge: 1.27791
 robot:
   base_pose:
     translation: [0.9197, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.27028, -1.0324, 1.07673]
+      translation: [1.26617, -1.02864, 1.07329]
       rotation: !Rpy { deg: [-101.363, 0, 51.5246] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.173]
   joint_positions:
-    lid_0_hinge: 1.58564
+    lid_0_hinge: 1.45527
 robot:
   base_pose:
     translation: [0.9646, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [0.98105, -1.37903, 1.09509]
+      translation: [0.9822, -1.37634, 1.09406]
       rotation: !Rpy { deg: [-103.153, 0, 34.8635] }

@@ -7,7 +7,7 @@ object:
     translation: [0, 0, 0.35]
   joint_positions:
     flap_0_hinge: 2.61465
-    flap_1_hinge: 2.77784
+    flap_1_hinge: 2.61799
     flap_2_hinge: 1.8531
     flap_3_hinge: 0
 robot:
@@ -17,5 +17,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [0.81088, 0.70309, 0.90135]
+      translation: [0.80731, 0.6957, 0.89997]
       rotation: !Rpy { deg: [-106.523, 0, 129.926] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.40598
+    door_0_hinge: 1.309
 robot:
   base_pose:
     translation: [0.955, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.34544, 0.77156, 0.92719]
+      translation: [1.34068, 0.76944, 0.9268]
       rotation: !Rpy { deg: [-105.568, 0, 124.71] }

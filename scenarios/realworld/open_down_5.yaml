@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.43099
+    door_0_hinge: 1.309
 robot:
   base_pose:
     translation: [0.955, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.53469, -0.44844, 0.85227]
+      translation: [1.5329, -0.44844, 0.85304]
       rotation: !Rpy { deg: [-102.389, 0, 71.0091] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.53621
+    door_0_hinge: 1.309
 robot:
   base_pose:
     translation: [0.9638, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.13216, -0.97028, 0.88791]
+      translation: [1.131, -0.9686, 0.88851]
       rotation: !Rpy { deg: [-104.521, 0, 42.8973] }

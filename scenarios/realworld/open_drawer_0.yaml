@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    drawer_0_slide: 0.236498
+    drawer_0_slide: 0.2306
 robot:
   base_pose:
     translation: [0.977, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.10156, 0.29483, 0.75895]
+      translation: [1.09862, 0.29483, 0.75895]
       rotation: !Rpy { deg: [-107.258, 0, 107.245] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    drawer_0_slide: 0.264908
+    drawer_0_slide: 0.2306
 robot:
   base_pose:
     translation: [0.977, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.10086, 0.74783, 0.74657]
+      translation: [1.08371, 0.74783, 0.74657]
       rotation: !Rpy { deg: [-103.913, 0, 128.656] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    drawer_0_slide: 0.260753
+    drawer_0_slide: 0.2306
 robot:
   base_pose:
     translation: [0.977, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.35944, 0.71586, 0.87371]
+      translation: [1.34436, 0.71586, 0.87371]
       rotation: !Rpy { deg: [-106.913, 0, 120.912] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    drawer_0_slide: 0.288521
+    drawer_0_slide: 0.2306
 robot:
   base_pose:
     translation: [0.977, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [0.93366, -0.85821, 0.65266]
+      translation: [0.9047, -0.85821, 0.65266]
       rotation: !Rpy { deg: [-100.049, 0, 41.3732] }

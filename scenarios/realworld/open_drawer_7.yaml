@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    drawer_0_slide: 0.300239
+    drawer_0_slide: 0.2306
 robot:
   base_pose:
     translation: [0.977, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.50177, 0.20752, 0.93128]
+      translation: [1.46695, 0.20752, 0.93128]
       rotation: !Rpy { deg: [-109.833, 0, 98.9468] }

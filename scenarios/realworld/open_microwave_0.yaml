@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.9217
+    door_0_hinge: 1.87428
 robot:
   base_pose:
     translation: [0.972, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.3554, 0.23306, 0.79557]
+      translation: [1.35819, 0.24068, 0.79557]
       rotation: !Rpy { deg: [-103.564, 0, 105.779] }

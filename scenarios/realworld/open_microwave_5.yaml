@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.56558
+    door_0_hinge: 1.56489
 robot:
   base_pose:
     translation: [0.977, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.29217, -0.05482, 0.80781]
+      translation: [1.29218, -0.05482, 0.80781]
       rotation: !Rpy { deg: [-104.759, 0, 88.3825] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.72241
+    door_0_hinge: 1.56489
 robot:
   base_pose:
     translation: [0.977, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.56834, -0.38233, 0.81057]
+      translation: [1.57078, -0.35239, 0.81057]
       rotation: !Rpy { deg: [-101.648, 0, 76.5209] }

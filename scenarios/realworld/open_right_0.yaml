@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 2.02469
+    door_0_hinge: 1.8326
 robot:
   base_pose:
     translation: [0.964, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.31481, 0.94039, 0.94283]
+      translation: [1.32045, 0.89467, 0.93965]
       rotation: !Rpy { deg: [-104.813, 0, 126.11] }

@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 1.93171
+    door_0_hinge: 1.8326
 robot:
   base_pose:
     translation: [0.955, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.0527, -0.96957, 1.03312]
+      translation: [1.04709, -0.97401, 1.02634]
       rotation: !Rpy { deg: [-108.35, 0, 37.8324] }

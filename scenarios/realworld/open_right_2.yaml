@@ -6,7 +6,7 @@ object:
   pose:
     translation: [0, 0, 0.35]
   joint_positions:
-    door_0_hinge: 2.08314
+    door_0_hinge: 1.8326
 robot:
   base_pose:
     translation: [0.956, 0, 0]
@@ -14,5 +14,5 @@ robot:
 cameras:
   camera0:
     X_PB:
-      translation: [1.3361, 0.89796, 0.94234]
+      translation: [1.34466, 0.83943, 0.9382]
       rotation: !Rpy { deg: [-104.855, 0, 123.743] }
