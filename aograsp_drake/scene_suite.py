@@ -33,8 +33,9 @@ from aograsp_drake.objects.viewpoints import (
 SCENES_PER_CELL = 8
 # An open scene's joints stay this far (rad, m) below their upper limits: 1.5 times the task's
 # default success thresholds (`TaskConfig`: 10°, 5 cm), so that a success never needs the part
-# driven into its stop. Before 2026-12-25 open states were drawn up to the limit, and 10 of the
-# real-world-style suite's 64 open scenes (a drawer 5 mm from its stop) could not succeed.
+# driven into its stop. Before 2026-12-25 open states were drawn up to the limit: in 12 of the
+# real-world-style suite's 64 open scenes an opened part (a drawer 5 mm from its stop) could not
+# be opened by the threshold.
 OPEN_STATE_HEADROOM = {"revolute": math.radians(15.0), "prismatic": 0.075}
 HANDLES = ("cylindrical", "lshaped", "smooth_hold", "textured_hold")
 HINGES = ("left", "right", "up", "down")

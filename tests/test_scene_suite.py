@@ -227,9 +227,9 @@ WIDE_SCENES = sorted((REPO_ROOT / "scenarios" / "procedural_val_wide").glob("*.y
 
 def test_every_open_scene_can_open_its_parts_by_the_success_threshold():
     """Each opened joint of every suite's scenes is at least 1.5 times the task's success
-    threshold below its upper limit. Before, open states were drawn up to the limit: 10 of the
-    real-world-style suite's 64 open scenes (a drawer 5 mm from its stop, a right-hinged door
-    0.6° from it) could not succeed whatever the arm did."""
+    threshold below its upper limit. Before, open states were drawn up to the limit: in 12 of the
+    real-world-style suite's 64 open scenes an opened part (a drawer 5 mm from its stop, a
+    right-hinged door 0.6° from it) could not be opened by the threshold whatever the arm did."""
     task = TaskConfig()
     threshold = {"revolute": np.radians(task.revolute_success_deg), "prismatic": task.prismatic_success_m}
     assert pytest.approx({kind: 1.5 * value for kind, value in threshold.items()}) == OPEN_STATE_HEADROOM
