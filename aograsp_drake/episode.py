@@ -116,6 +116,8 @@ def _score(diagram, context, scenario: Scenario) -> dict:
         fields["attempts"][attempt - 1].update(
             pull_travel_m=round(travel, 4), pull_along_plan_m=round(along_plan, 4)
         )
+    for attempt, f_G in plan.close_forces_G:
+        fields["attempts"][attempt - 1]["close_hand_force_G_N"] = [round(f, 2) for f in f_G]
     fields["proposals_skipped"] = len(plan.skipped)
     # Why they were skipped (SkipReason names, counted over all attempts).
     fields["skip_reasons"] = dict(

@@ -274,6 +274,9 @@ class PlanState:
     # Per attempt whose pull ended: (attempt, the hand's net travel over the pull (m), its
     # component along the planned direction of motion (m)), from the arm's own kinematics.
     pull_travels: list = dc.field(default_factory=list)
+    # Per attempt whose close ended: (attempt, the hand force f_G (N) that the arm's external
+    # joint torques imply then), what a Franka senses; a diagnostic that nothing decides on.
+    close_forces_G: list = dc.field(default_factory=list)
     # The pull's direction in G: the proposal's at the start, then (follow_time_constant > 0)
     # where the hand actually moves.
     pull_direction_G: np.ndarray | None = None
@@ -528,6 +531,7 @@ class GraspPlanner(LeafSystem):
             opening = opening_from_travel(gripper[0], gripper[1])
             stalled = abs(gripper[2]) < p.stall_speed
             if stalled or elapsed >= p.close_timeout:
+                plan.close_forces_G.append((plan.attempt, self._hand_force_G(context, q, plan.X_WG)))
                 if opening < p.missed_opening:
                     fail_attempt(Outcome.MISSED, Phase.RETREAT)
                 else:
@@ -675,6 +679,13 @@ class GraspPlanner(LeafSystem):
             self._context, JacobianWrtVariable.kV, self._tcp, np.zeros(3), self._world, self._world
         )
         return np.linalg.lstsq(J.T, tau_external, rcond=None)[0]
+
+    def _hand_force_G(self, context, q: np.ndarray, X_WG: RigidTransform) -> tuple:
+        """The hand wrench's force in the grasp frame (N); zeros when the torques are not wired."""
+        if not self._external_torque.HasValue(context):
+            return (0.0, 0.0, 0.0)
+        f_W = self._hand_wrench_W(context, q)[3:]
+        return tuple(float(f) for f in X_WG.rotation().inverse() @ f_W)
 
     def _contact_force(self, context, q: np.ndarray) -> float:
         """|f| of the hand wrench implied by the arm's external joint torques."""

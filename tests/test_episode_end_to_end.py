@@ -17,6 +17,9 @@ from aograsp_drake.systems.grasp_proposer import WorldGraspProposal
 from aograsp_drake.vocabulary import Outcome
 
 PULL_BACK_G = np.array([0.0, 0.0, -1.0])  # the surface normal away from the object, in G
+# N: the hand force at the end of the close, from the arm's external joint torques, that told
+# wedges from pinches on the development and wide validation suites (README).
+WEDGE_HAND_FORCE = 17.0
 
 
 def _proposal(scenario: Scenario, X_OG: RigidTransform) -> WorldGraspProposal:
@@ -44,8 +47,9 @@ def test_handle_grasp_opens_the_part(object_name):
     (attempt,) = summary["attempts"]
     commanded = scenario.planner.pull_speed * scenario.planner.actuation_duration
     assert 0.05 < attempt["pull_along_plan_m"] <= attempt["pull_travel_m"] <= 1.02 * commanded
-    # The pads pressed on the handle from opposite sides.
+    # The pads pressed on the handle from opposite sides, and the arm felt little of it.
     assert attempt["pad_wedge_angle_deg"] < 20.0
+    assert np.linalg.norm(attempt["close_hand_force_G_N"]) < WEDGE_HAND_FORCE
 
 
 def test_grasp_on_the_fixed_cabinet_body_is_not_actuated():
@@ -80,6 +84,8 @@ def test_a_pinch_across_a_door_corner_is_a_wedge_that_slips():
     )
     assert summary["outcome"] == Outcome.SLIPPED, summary
     assert summary["attempts"][0]["pad_wedge_angle_deg"] > 60.0
+    # The squeeze pushes the part out, and the hand back: the arm's joint torques feel it.
+    assert np.linalg.norm(summary["attempts"][0]["close_hand_force_G_N"]) > WEDGE_HAND_FORCE
 
 
 def test_no_feasible_grasp_ends_cleanly():
@@ -145,6 +151,12 @@ def test_one_attempt_is_the_papers_protocol():
     summary = run_episode(
         scenario, fixed_proposals=[_proposal(scenario, in_front), _proposal(scenario, X_OG)]
     )
-    assert summary["outcome"] == Outcome.MISSED and summary["attempts"] == [
-        {"attempt": 1, "proposal_index": 0, "outcome": Outcome.MISSED}
-    ]
+    (attempt,) = summary["attempts"]
+    assert summary["outcome"] == Outcome.MISSED
+    assert {k: attempt[k] for k in ("attempt", "proposal_index", "outcome")} == {
+        "attempt": 1,
+        "proposal_index": 0,
+        "outcome": Outcome.MISSED,
+    }
+    # The pads closed on air, 8 cm in front of the handle: the arm felt nothing.
+    assert np.linalg.norm(attempt["close_hand_force_G_N"]) < 1.0
