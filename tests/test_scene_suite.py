@@ -27,6 +27,9 @@ SUITE_DIR = REPO_ROOT / "scenarios" / "realworld"
 SCENES = sorted(SUITE_DIR.glob("*.yaml"))
 DEV_DIR = REPO_ROOT / "scenarios" / "procedural_val"
 DEV_SCENES = sorted(DEV_DIR.glob("*.yaml"))
+# The wide validation suite: more instances, poses and views from the same generator.
+WIDE_DIR = REPO_ROOT / "scenarios" / "procedural_val_wide"
+WIDE_SCENES = sorted(WIDE_DIR.glob("*.yaml"))
 # The turned family: side-hinged doors turned to hinge on top and below.
 TURNED_DIR = REPO_ROOT / "scenarios" / "procedural_val_turned"
 TURNED_SCENES = sorted(TURNED_DIR.glob("*.yaml"))
@@ -220,9 +223,6 @@ def test_open_parts_stand_clear_of_the_robot():
         p_WO = scenario.object.pose.GetDeterministicValue().translation()
         base_x = scenario.robot.base_pose.GetDeterministicValue().translation()[0]
         assert base_x - (bbox_O[1, 0] + p_WO[0]) >= MIN_BASE_CLEARANCE - 1e-3, path.name
-
-
-WIDE_SCENES = sorted((REPO_ROOT / "scenarios" / "procedural_val_wide").glob("*.yaml"))
 
 
 def test_every_open_scene_can_open_its_parts_by_the_success_threshold():

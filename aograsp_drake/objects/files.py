@@ -1,5 +1,6 @@
-"""An object's files on disk, their content hash, and writing a directory of them atomically. No other imports
-from the objects package: the library and the bring-your-own loaders both build on this."""
+"""An object's files on disk, their content hash, and writing a directory of them atomically.
+No other imports from the objects package: the library and the bring-your-own loaders both
+build on this."""
 
 from __future__ import annotations
 
