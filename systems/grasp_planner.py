@@ -32,9 +32,11 @@ Phases (as in the paper's real-robot procedure):
               with a fresh view: the next attempt takes the best proposal not tried yet
     DONE      hold; the episode ends (the system reports termination)
 An attempt fails when the gripper closes on nothing (`missed`), the pads lose the part during the
-pull (`slipped`: the fingers close up), or the hand has not moved `min_pull_progress` after
-`pull_probe_time` s of pulling (`not_actuated`); the planner sees only the arm's and the
-gripper's own state, never the object's joints. `max_attempts` = 1 is the paper's protocol.
+pull (`slipped`: the fingers close up), or, judged when the pull has had its whole time, no
+direction moved the hand and it has not moved `min_pull_progress` since (`not_actuated`); the
+planner sees only the arm's and the gripper's own state, never the object's joints. An attempt
+with attempts left is pulled exactly as the last one is, so more attempts never cut short a
+pull that one attempt would have carried on. `max_attempts` = 1 is the paper's protocol.
 Every phase has a timeout. The planner keeps its mode in abstract state and changes it in a
 periodic unrestricted update; its outputs are pure functions of state, time and inputs.
 
@@ -162,7 +164,8 @@ class PlannerParams:
     min_pull_progress: float = 0.02
     # A new attempt's grasp point is at least this far (m) from the points already tried.
     retry_min_distance: float = 0.03
-    # After an attempt whose part did not give (`not_actuated`), the later attempts pull with
+    # After an attempt whose part did not give (no direction moved the hand: the pull got stuck,
+    # whether the attempt then ended `not_actuated` or `slipped`), the later attempts pull with
     # this many times the force (pull_damping and probe_hold_force; not compounded): a stiff
     # hinge is met with more force on the retry, never on the first try (where more force
     # throws the hand off doors that stall and then give). 1: the same force.
@@ -287,6 +290,7 @@ class PlanState:
     p_WG_probe_start: np.ndarray | None = None
     probe_time_spent: float = 0.0
     pull_stuck: bool = False  # every probe failed to move the hand
+    p_WG_stuck: np.ndarray | None = None  # where the hand was when the pull got stuck
     # stall_window > 0: when and where the current stall window of the settled pull started.
     stall_start: float = -1.0
     p_WG_stall_start: np.ndarray | None = None
@@ -494,7 +498,7 @@ class GraspPlanner(LeafSystem):
             plan.reason = outcome
             plan.attempts.append((plan.proposal_index, outcome))
             plan.retrying = plan.attempt < p.max_attempts
-            if outcome == Outcome.NOT_ACTUATED:
+            if outcome == Outcome.NOT_ACTUATED or plan.pull_stuck:
                 plan.pull_force_scale = p.retry_pull_force_scale
             go(next_phase if plan.retrying else Phase.DONE)
 
@@ -544,16 +548,15 @@ class GraspPlanner(LeafSystem):
                     plan.probe_start = t if p.probe_in_plane else -1.0
                     plan.p_WG_probe_start = plan.p_WG_actuation_start
                     go(Phase.ACTUATE)
-        elif (
-            plan.phase == Phase.ACTUATE
-            and plan.attempt < p.max_attempts
-            and (failure := self._pull_failure(context, plan, q, elapsed))
-        ):
+        elif plan.phase == Phase.ACTUATE and plan.attempt < p.max_attempts and self._pads_closed_up(context):
             self._end_pull(plan, q, t)
-            fail_attempt(failure, Phase.RELEASE)
+            fail_attempt(Outcome.SLIPPED, Phase.RELEASE)
         elif plan.phase == Phase.ACTUATE and elapsed >= p.actuation_duration + plan.probe_time_spent:
             self._end_pull(plan, q, t)
-            go(Phase.RELEASE)
+            if plan.attempt < p.max_attempts and self._gave_nothing(plan, q):
+                fail_attempt(Outcome.NOT_ACTUATED, Phase.RELEASE)
+            else:
+                go(Phase.RELEASE)
         elif plan.phase == Phase.RELEASE and elapsed >= p.release_time:
             if plan.retrying:
                 go(Phase.RETREAT)
@@ -622,7 +625,7 @@ class GraspPlanner(LeafSystem):
                 plan.escalated, plan.probes = True, 0
                 plan.probe_start, plan.p_WG_probe_start = t, p_WG
             else:
-                plan.probe_start, plan.pull_stuck = -1.0, True
+                plan.probe_start, plan.pull_stuck, plan.p_WG_stuck = -1.0, True, p_WG
             return
         plan.pull_direction_G = directions_G[plan.probes]
         plan.probes += 1
@@ -655,20 +658,20 @@ class GraspPlanner(LeafSystem):
         planned_W /= np.linalg.norm(planned_W)
         plan.pull_travels.append((plan.attempt, float(np.linalg.norm(travel_W)), float(travel_W @ planned_W)))
 
-    def _pull_failure(self, context, plan: PlanState, q: np.ndarray, elapsed: float) -> Outcome | None:
-        """Whether the pull under way has failed, from the robot's own sensing only: the pads
-        closed up (the part slipped out), or the hand has not moved (the part does not give)."""
-        p = self._params
+    def _pads_closed_up(self, context) -> bool:
+        """Whether the pads have closed up during the pull: the part slipped out (`slipped`)."""
         gripper = self._gripper_state.Eval(context)
-        if opening_from_travel(gripper[0], gripper[1]) < p.missed_opening:
-            return Outcome.SLIPPED
-        if p.probe_in_plane:  # the probes decide: not actuated once none of them moved the hand
-            return Outcome.NOT_ACTUATED if plan.pull_stuck else None
-        if elapsed >= p.pull_probe_time:
-            progress = np.linalg.norm(self._fk(q).translation() - plan.p_WG_actuation_start)
-            if progress < p.min_pull_progress:
-                return Outcome.NOT_ACTUATED
-        return None
+        return opening_from_travel(gripper[0], gripper[1]) < self._params.missed_opening
+
+    def _gave_nothing(self, plan: PlanState, q: np.ndarray) -> bool:
+        """At the end of a pull, from the robot's own sensing only: whether the part never gave
+        way (`not_actuated`). With the probes: every direction failed and the hand has not moved
+        min_pull_progress since (a flap that gives only after the probes ran out has opened);
+        without them: the hand's net travel over the pull is below min_pull_progress."""
+        p_WG = self._fk(q).translation()
+        if self._params.probe_in_plane:
+            return plan.pull_stuck and np.linalg.norm(p_WG - plan.p_WG_stuck) < self._params.min_pull_progress
+        return np.linalg.norm(p_WG - plan.p_WG_actuation_start) < self._params.min_pull_progress
 
     def _hand_wrench_W(self, context, q: np.ndarray) -> np.ndarray:
         """[moment about the TCP; force] (W) that explains the arm's external joint torques,

@@ -304,20 +304,27 @@ def test_a_probe_settles_only_when_the_hand_moved_along_it(pulling_planner, alon
 
 
 def test_after_a_part_that_did_not_give_the_retry_pulls_harder():
-    """A pull that no probe moved ends the attempt `not_actuated`; the next attempt pulls with
-    retry_pull_force_scale times the force (the servo's damping and the probes' hold), and a
-    second such attempt does not raise it again."""
+    """A pull that no probe moved goes on for the rest of its time, as with one attempt, and then
+    ends the attempt `not_actuated`; the next attempt pulls with retry_pull_force_scale times the
+    force (the servo's damping and the probes' hold), and a second such attempt does not raise
+    it again."""
     planner, home = _planner_at_home(max_attempts=3, retry_pull_force_scale=2.0, stuck_pull_force_scale=1.0)
     params = planner.params()
     context = _pulling_context(planner, home)
     before = _command(planner, context)
-    Simulator(planner, context).AdvanceTo(_one_round(params) + 0.1)
+    # The pull's time: actuation_duration, plus that of the directions that did not give.
+    pull_end = params.actuation_duration + _one_round(params)
+    simulator = Simulator(planner, context)
+    simulator.AdvanceTo(_one_round(params) + 0.1)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    assert plan.pull_stuck and plan.phase == Phase.ACTUATE and not plan.attempts
+    simulator.AdvanceTo(pull_end + 0.1)
     plan = planner.GetOutputPort("plan").Eval(context)
     assert plan.attempts[-1][1] == Outcome.NOT_ACTUATED and plan.retrying
     assert plan.pull_force_scale == 2.0
     # A retry that does not give either keeps twice the force: the scale is not compounded.
     second = _pulling_context(planner, home, attempt=2, pull_force_scale=2.0)
-    Simulator(planner, second).AdvanceTo(_one_round(params) + 0.1)
+    Simulator(planner, second).AdvanceTo(pull_end + 0.1)
     plan = planner.GetOutputPort("plan").Eval(second)
     assert plan.attempts[-1][1] == Outcome.NOT_ACTUATED and plan.retrying
     assert plan.pull_force_scale == 2.0
@@ -351,7 +358,30 @@ def test_a_pull_that_no_direction_moved_is_tried_again_harder_before_it_ends():
     assert before.damping_G[5] == pytest.approx(params.pull_damping)
     simulator.AdvanceTo(2 * one_round + 0.1)
     plan = planner.GetOutputPort("plan").Eval(context)
+    assert plan.pull_stuck and not plan.attempts  # stuck: the planned direction, to the pull's end
+    simulator.AdvanceTo(params.actuation_duration + 2 * one_round + 0.1)
+    plan = planner.GetOutputPort("plan").Eval(context)
     assert plan.attempts[-1][1] == Outcome.NOT_ACTUATED
+
+
+@pytest.mark.parametrize("moved_fraction, gave_way", [(1.5, True), (0.5, False)])
+def test_a_part_that_gives_after_every_direction_failed_is_not_abandoned(moved_fraction, gave_way):
+    """With attempts left, a pull that got stuck is judged at its end: a hand that has moved
+    min_pull_progress since (a flap that gives late) ends the episode as executed, as with one
+    attempt; one that has not ends the attempt `not_actuated`, and the next one follows."""
+    planner, home = _planner_at_home(max_attempts=3)
+    params = planner.params()
+    X_WG = planner._fk(home)
+    moved_W = X_WG.rotation() @ PLANNED_G * moved_fraction * params.min_pull_progress
+    context = _pulling_context(
+        planner, home, probe_start=-1.0, pull_stuck=True, p_WG_stuck=X_WG.translation() - moved_W
+    )
+    Simulator(planner, context).AdvanceTo(params.actuation_duration + params.release_time + 0.1)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    if gave_way:
+        assert plan.phase == Phase.DONE and plan.attempts == [(-1, "")] and not plan.retrying
+    else:
+        assert plan.attempts == [(-1, Outcome.NOT_ACTUATED)] and plan.retrying
 
 
 def test_a_settled_pull_that_stalls_goes_on_harder_once():
