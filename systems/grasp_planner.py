@@ -260,6 +260,7 @@ class PlanState:
     reason: str = ""  # why the plan ended early: an Outcome (no_points, no_feasible_grasp, missed)
     actuation_start: float = -1.0
     actuation_end: float = -1.0
+    close_opening: float = MAX_OPENING  # m between the pads when the attempt's close ended
     attempt: int = 1
     # The attempts that have ended: (proposal index, Outcome), and the grasp points tried (W).
     attempts: list = dc.field(default_factory=list)
@@ -539,6 +540,7 @@ class GraspPlanner(LeafSystem):
                 if opening < p.missed_opening:
                     fail_attempt(Outcome.MISSED, Phase.RETREAT)
                 else:
+                    plan.close_opening = opening
                     plan.actuation_start = t
                     plan.p_WG_actuation_start = self._fk(q).translation()
                     plan.pull_direction_G = np.array(plan.direction_G, dtype=float)
@@ -548,7 +550,11 @@ class GraspPlanner(LeafSystem):
                     plan.probe_start = t if p.probe_in_plane else -1.0
                     plan.p_WG_probe_start = plan.p_WG_actuation_start
                     go(Phase.ACTUATE)
-        elif plan.phase == Phase.ACTUATE and plan.attempt < p.max_attempts and self._pads_closed_up(context):
+        elif (
+            plan.phase == Phase.ACTUATE
+            and plan.attempt < p.max_attempts
+            and self._pads_closed_up(context, plan)
+        ):
             self._end_pull(plan, q, t)
             fail_attempt(Outcome.SLIPPED, Phase.RELEASE)
         elif plan.phase == Phase.ACTUATE and elapsed >= p.actuation_duration + plan.probe_time_spent:
@@ -658,10 +664,14 @@ class GraspPlanner(LeafSystem):
         planned_W /= np.linalg.norm(planned_W)
         plan.pull_travels.append((plan.attempt, float(np.linalg.norm(travel_W)), float(travel_W @ planned_W)))
 
-    def _pads_closed_up(self, context) -> bool:
-        """Whether the pads have closed up during the pull: the part slipped out (`slipped`)."""
+    def _pads_closed_up(self, context, plan: PlanState) -> bool:
+        """Whether the pads have closed up during the pull, the part slipped out (`slipped`): below
+        missed_opening and to less than half the opening at which the close ended, so that a part
+        thinner than missed_opening, which the pads squeeze a little further, still holds (a 3 mm
+        box flap closed on at 4 mm is pulled at 2.7 mm)."""
         gripper = self._gripper_state.Eval(context)
-        return opening_from_travel(gripper[0], gripper[1]) < self._params.missed_opening
+        opening = opening_from_travel(gripper[0], gripper[1])
+        return opening < min(self._params.missed_opening, 0.5 * plan.close_opening)
 
     def _gave_nothing(self, plan: PlanState, q: np.ndarray) -> bool:
         """At the end of a pull, from the robot's own sensing only: whether the part never gave

@@ -14,6 +14,7 @@ from pydrake.systems.analysis import Simulator
 from test_grasp_planner import ALONE, _fixed_inputs
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
+from aograsp_drake.gripper_geometry import MAX_OPENING
 from aograsp_drake.plant_assembly import MakeArmControllerPlant
 from aograsp_drake.scenario import Scenario
 from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase, PlanState, in_plane_directions_G
@@ -404,3 +405,20 @@ def test_a_settled_pull_that_stalls_goes_on_harder_once():
     plan = planner.GetOutputPort("plan").Eval(context)
     assert plan.escalated and not plan.pull_stuck and not plan.attempts
     assert _command(planner, context).damping_G[5] == pytest.approx(1.5 * before.damping_G[5])
+
+
+@pytest.mark.parametrize("opening, slipped", [(0.0027, False), (0.0010, True)])
+def test_a_thin_part_squeezed_in_the_pull_has_not_slipped(opening, slipped):
+    """With attempts left, the pull ends `slipped` when the pads close up: a 3 mm flap that the
+    close ended on at 4 mm and the pull squeezes to 2.7 mm (below missed_opening) still holds;
+    the pads closed to 1 mm (the fingers' stop) have lost it."""
+    planner, home = _planner_at_home(max_attempts=3)
+    context = _pulling_context(planner, home, close_opening=0.004)
+    travel = (MAX_OPENING - opening) / 2
+    planner.GetInputPort("gripper.state").FixValue(context, np.array([travel, travel, 0.0, 0.0]))
+    Simulator(planner, context).AdvanceTo(0.1)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    if slipped:
+        assert plan.attempts == [(-1, Outcome.SLIPPED)] and plan.phase == Phase.RELEASE
+    else:
+        assert not plan.attempts and plan.phase == Phase.ACTUATE
