@@ -54,7 +54,8 @@ def test_suite_has_the_papers_proportions():
 )
 def test_committed_suite_is_what_its_header_command_writes(tmp_path, suite_dir):
     """Every scene's header names the `make-suite` command that writes it; run as written
-    (into a scratch folder), it writes the committed suite byte for byte."""
+    (into a scratch folder), it writes the committed suite: the same text, every number within
+    SUITE_NUMBER_TOLERANCE (see there)."""
     scenes = sorted((REPO_ROOT / "scenarios" / suite_dir).glob("*.yaml"))
     assert scenes
     commands = {re.search(r"make-suite ([^`]*)`", path.read_text()).group(1) for path in scenes}
@@ -63,9 +64,34 @@ def test_committed_suite_is_what_its_header_command_writes(tmp_path, suite_dir):
     assert len(list(tmp_path.glob("*.yaml"))) == len(scenes)
     assert (tmp_path / "suite.csv").read_text() == (scenes[0].parent / "suite.csv").read_text()
     for path in scenes:
-        assert (tmp_path / path.name).read_text() == path.read_text(), (
+        assert _same_up_to_number_noise((tmp_path / path.name).read_text(), path.read_text()), (
             f"{path.name} is stale: rerun make-suite"
         )
+
+
+# A textured climbing hold's bumps are thresholded per vertex, so its box differs by micrometres
+# between machines, and with it the camera sampled around it, in the fifth decimal (two scenes of
+# the handles family, on two machines: 1.18749 against 1.18751). A stale scene moves far more.
+SUITE_NUMBER_TOLERANCE = 1e-3
+_NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?")
+
+
+def _same_up_to_number_noise(written: str, committed: str) -> bool:
+    """Whether the two texts agree once every number is replaced by a placeholder, and their
+    numbers agree pairwise within SUITE_NUMBER_TOLERANCE."""
+    if _NUMBER.sub("#", written) != _NUMBER.sub("#", committed):
+        return False
+    a = np.array([float(x) for x in _NUMBER.findall(written)])
+    b = np.array([float(x) for x in _NUMBER.findall(committed)])
+    return bool(np.all(np.abs(a - b) <= SUITE_NUMBER_TOLERANCE))
+
+
+def test_the_suite_comparison_tolerates_float_noise_only():
+    committed = "translation: [1.18749, 0.22827, 0.7685]\nrandom_seed: 704750837\n"
+    assert _same_up_to_number_noise(committed.replace("1.18749", "1.18751"), committed)
+    assert not _same_up_to_number_noise(committed.replace("0.7685", "0.7785"), committed)
+    assert not _same_up_to_number_noise(committed.replace("704750837", "704750838"), committed)
+    assert not _same_up_to_number_noise(committed.replace("translation", "rotation"), committed)
 
 
 def test_development_suite_holds_held_out_instances_of_every_train_category():
