@@ -69,9 +69,10 @@ def test_committed_suite_is_what_its_header_command_writes(tmp_path, suite_dir):
         )
 
 
-# A textured climbing hold's bumps are thresholded per vertex, so its box differs by micrometres
-# between machines, and with it the camera sampled around it, in the fifth decimal (two scenes of
-# the handles family, on two machines: 1.18749 against 1.18751). A stale scene moves far more.
+# A generated textured climbing hold differs by micrometres between machines (not traced to one
+# operation; its bumps are thresholded per vertex), and so does the camera sampled around its
+# box, in the fifth decimal (two scenes of the handles family, on two machines: 1.18749 against
+# 1.18751). A stale scene moves far more.
 SUITE_NUMBER_TOLERANCE = 1e-3
 _NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?")
 
