@@ -5,11 +5,14 @@ else runs OMPL's RRT-Connect in the 7-D joint box (states checked by `world.conf
 motions by `world.edge_free`: Drake's own dense check in C++, every `edge_step_size`), then
 shortens the path by random shortcuts that are themselves edge-checked. A query that cannot be
 solved returns a reason string, never raises: `start_in_collision`, `goal_in_collision`,
-`planning_timeout`. A start that the perceived scene occupies (the arm stands where the camera's
-voxels and the occupied depth behind them say the object is, as an open door's underside does
-next to the hand at home) can be left along an unchecked first edge to the nearest free posture
-within `start_escape_radius`, as MoveIt's start-state fixing does: the arm is there, so the
-scene is wrong there, not the arm.
+`planning_timeout` (the search's work budget or its wall-clock cap ran out). The searches
+stop on work done, not on time (a budget of checked postures, an edge counting as the postures
+it samples), so a rerun plans the same path however loaded the machine is; the wall clock only
+caps a query as a safety net. A start that the perceived scene occupies (the arm stands where
+the camera's voxels and the occupied depth behind them say the object is, as an open door's
+underside does next to the hand at home) can be left along an unchecked first edge to the
+nearest free posture within `start_escape_radius`, as MoveIt's start-state fixing does: the arm
+is there, so the scene is wrong there, not the arm.
 
 `time_parameterize` times the waypoints with a synchronised trapezoidal velocity profile per
 segment (rest at each waypoint), within per-joint velocity and acceleration limits. Not Toppra:
@@ -36,6 +39,9 @@ PLANNING_TIMEOUT = PathFailure.PLANNING_TIMEOUT
 
 # OMPL's process-wide seed (any positive value; see `_reset_ompl_random`).
 _OMPL_SEED = 1
+# Postures the searches of one query may check in all: the largest single search of a run of
+# the wide validation suite checked 1333 (2026-12-25), so three such searches fit.
+DEFAULT_SEARCH_BUDGET = 6000
 
 
 @dc.dataclass
@@ -46,6 +52,7 @@ class JointPath:
     method: str  # "straight" or "rrt_connect"
     planning_time_s: float
     raw_waypoints: int  # waypoints of the planner's path before shortcutting
+    search_checks: int = 0  # postures the RRT-Connect searches checked (edges by their samples)
 
     def length(self) -> float:
         return float(np.linalg.norm(np.diff(self.waypoints, axis=0), axis=1).sum())
@@ -70,20 +77,23 @@ def plan_joint_path(
     world: PlanningWorld,
     q_start: np.ndarray,
     q_goal: np.ndarray,
-    timeout_s: float = 1.0,
+    timeout_s: float = 5.0,
     seed: int = 0,
     shortcut_iterations: int = 100,
     num_searches: int = 3,
     start_escape_radius: float = 0.0,
+    search_budget: int = DEFAULT_SEARCH_BUDGET,
 ) -> JointPath | str:
     """A collision-free path from `q_start` to `q_goal`, or the reason there is none.
 
-    Up to `num_searches` RRT-Connect searches run within `timeout_s` in all and the shortest
-    shortcut path is kept: one search's path can wander far in the joint box (measured on the
-    test query: 2 to 7 rad after shortcutting, against 1 rad straight), and a search takes
-    about 0.1 s. Each found path gets `shortcut_iterations` random shortcuts. `seed` drives the
-    shortcuts and OMPL's sampler: the same query with the same seed gives the same path,
-    whatever the process planned before (unless `timeout_s` cuts the searches short).
+    Up to `num_searches` RRT-Connect searches run one after the other until they have checked
+    `search_budget` postures in all (an edge counts the postures its dense check samples), and
+    the shortest shortcut path is kept: one search's path can wander far in the joint box
+    (measured on the test query: 2 to 7 rad after shortcutting, against 1 rad straight). Each
+    found path gets `shortcut_iterations` random shortcuts. `seed` drives the shortcuts and
+    OMPL's sampler: the same query with the same seed gives the same path, whatever the process
+    planned before and however busy the machine is, unless `timeout_s` (wall clock, the whole
+    query) cuts the searches first.
     With `start_escape_radius` > 0 (rad per joint), a start in collision is left along an
     unchecked edge to the nearest free posture sampled within that box, and the path is planned
     from there (`escape_start`); waypoints[0] is still `q_start`.
@@ -91,6 +101,8 @@ def plan_joint_path(
     """
     if not (timeout_s > 0 and np.isfinite(timeout_s)):
         raise ValueError(f"timeout_s must be positive, got {timeout_s}")
+    if not int(search_budget) > 0:
+        raise ValueError(f"search_budget must be positive, got {search_budget}")
     t0 = time.perf_counter()
     q_start = _checked_q(world, q_start, "q_start")
     q_goal = _checked_q(world, q_goal, "q_goal")
@@ -103,8 +115,9 @@ def plan_joint_path(
         escaped_from, q_start = q_start, q_free
     if not world.config_free(q_goal):
         return GOAL_IN_COLLISION
+    budget = _SearchBudget(int(search_budget), t0 + timeout_s, world.edge_step_size)
     path = _plan_from_free_start(
-        world, q_start, q_goal, timeout_s, t0, rng, seed, shortcut_iterations, num_searches
+        world, q_start, q_goal, budget, t0, rng, seed, shortcut_iterations, num_searches
     )
     if isinstance(path, JointPath) and escaped_from is not None:
         path.waypoints = np.vstack([escaped_from, path.waypoints])
@@ -126,18 +139,36 @@ def escape_start(
     return None
 
 
-def _plan_from_free_start(
-    world, q_start, q_goal, timeout_s, t0, rng, seed, shortcut_iterations, num_searches
-):
+class _SearchBudget:
+    """The work the searches of one query may do: `checks` postures in all, before `deadline`
+    (time.perf_counter) as a safety net. An edge counts the postures its dense check samples,
+    so the count follows the work done, whatever the machine's load."""
+
+    def __init__(self, checks: int, deadline: float, edge_step_size: float):
+        self.checks = checks
+        self.deadline = deadline
+        self.edge_step_size = edge_step_size
+        self.used = 0
+
+    def count_config(self) -> None:
+        self.used += 1
+
+    def count_edge(self, q_a: np.ndarray, q_b: np.ndarray) -> None:
+        self.used += 1 + int(np.ceil(np.linalg.norm(q_b - q_a) / self.edge_step_size))
+
+    def spent(self) -> bool:
+        return self.used >= self.checks or time.perf_counter() >= self.deadline
+
+
+def _plan_from_free_start(world, q_start, q_goal, budget, t0, rng, seed, shortcut_iterations, num_searches):
     """`plan_joint_path` once both ends are free: the straight segment, else the searches."""
     if world.edge_free(q_start, q_goal):
         return JointPath(np.stack([q_start, q_goal]), "straight", time.perf_counter() - t0, 2)
     best = None
     for search in range(max(int(num_searches), 1)):
-        remaining = timeout_s - (time.perf_counter() - t0)
-        if search > 0 and remaining <= 0:
+        if budget.spent():
             break
-        raw = _rrt_connect(world, q_start, q_goal, max(remaining, 1e-3), seed * num_searches + search)
+        raw = _rrt_connect(world, q_start, q_goal, budget, seed * num_searches + search)
         if raw is None:
             continue
         waypoints = shortcut(world, raw, rng, shortcut_iterations)
@@ -147,6 +178,7 @@ def _plan_from_free_start(
     if best is None:
         return PLANNING_TIMEOUT
     best.planning_time_s = time.perf_counter() - t0
+    best.search_checks = budget.used
     return best
 
 
@@ -171,7 +203,7 @@ def _reset_ompl_random(stream: int) -> None:
 
 
 def _rrt_connect(
-    world: PlanningWorld, q_start: np.ndarray, q_goal: np.ndarray, timeout_s: float, stream: int
+    world: PlanningWorld, q_start: np.ndarray, q_goal: np.ndarray, budget: _SearchBudget, stream: int
 ) -> np.ndarray | None:
     from ompl import base as ob
     from ompl import geometric as og
@@ -191,13 +223,19 @@ def _rrt_connect(
     def to_q(state) -> np.ndarray:
         return np.array([state[i] for i in range(NUM_ARM_JOINTS)])
 
-    setup.setStateValidityChecker(lambda state: world.config_free(to_q(state)))
+    def config_free(state) -> bool:
+        budget.count_config()
+        return world.config_free(to_q(state))
+
+    setup.setStateValidityChecker(config_free)
 
     class _DrakeEdgeValidator(ob.MotionValidator):
         """Motions checked by Drake's dense edge check instead of OMPL's per-state callbacks."""
 
         def checkMotion(self, state_a, state_b, *_):
-            return world.edge_free(to_q(state_a), to_q(state_b))
+            q_a, q_b = to_q(state_a), to_q(state_b)
+            budget.count_edge(q_a, q_b)
+            return world.edge_free(q_a, q_b)
 
     validator = _DrakeEdgeValidator(info)
     info.setMotionValidator(validator)
@@ -206,7 +244,8 @@ def _rrt_connect(
         start[i], goal[i] = float(q_start[i]), float(q_goal[i])
     setup.setStartAndGoalStates(start, goal)
     setup.setPlanner(og.RRTConnect(info))
-    setup.solve(float(timeout_s))
+    # Evaluated by OMPL at every iteration, in this thread: the search stops on the budget.
+    setup.solve(ob.PlannerTerminationCondition(budget.spent))
     if not setup.haveExactSolutionPath():
         return None
     path = setup.getSolutionPath()

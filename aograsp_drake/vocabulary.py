@@ -66,7 +66,7 @@ class SkipReason(enum.StrEnum):
     GRASP_COLLISION = "grasp_collision"  # the pre-grasp or grasp posture meets the seen scene
     APPROACH_COLLISION = "approach_collision"  # the straight approach does
     NO_PATH = "no_path"  # no collision-free path to the pre-grasp (start or goal blocked)
-    PLANNING_TIMEOUT = PathFailure.PLANNING_TIMEOUT.value  # the path search ran out of time
+    PLANNING_TIMEOUT = PathFailure.PLANNING_TIMEOUT.value  # the path search spent its budget or time
 
 
 class Policy(enum.StrEnum):

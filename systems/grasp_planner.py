@@ -117,7 +117,9 @@ class PlannerParams:
     close_min_time: float = 0.4
     close_timeout: float = 1.5
     stall_speed: float = 0.002  # m/s of finger travel: closed on something (or nothing).
-    missed_opening: float = 0.003  # m between the pads after closing: nothing was grasped.
+    # m between the pads after closing: nothing was grasped. A close on nothing reads 1.0 mm;
+    # 2 mm, not 3 (until 2026-12-25), so that a 3 mm flap that the pads squeeze to 2.7 mm holds.
+    missed_opening: float = 0.002
     actuation_duration: float = 3.0  # s of compliant pulling, as in the paper.
     pull_speed: float = 0.1  # m/s along the direction of motion.
     pull_damping: float = 400.0  # N s/m along it: the pull force is this times the speed deficit.
@@ -171,16 +173,20 @@ class PlannerParams:
     # throws the hand off doors that stall and then give). 1: the same force.
     retry_pull_force_scale: float = 2.0
     # Plan around the perceived scene (the depth image's voxels) instead of the floor and support
-    # alone; the path search's time limit (s) and speed (a fraction of the Panda's limits).
+    # alone. The path search of one candidate stops on its work, `search_budget` checked
+    # postures (an edge counts the postures it samples), so that a rerun plans the same path on
+    # any machine under any load; `planning_timeout` (s of wall clock) only caps it as a safety
+    # net. Until 2026-12-25 the search stopped at 1 s of wall clock, so runs differed.
     cloud_obstacles: bool = True
     voxel_size: float = 0.015
     occupied_depth: float = 0.05
-    planning_timeout: float = 1.0
+    search_budget: int = 6000
+    planning_timeout: float = 5.0
     # A start posture that the perceived scene occupies (an open door's voxels at the hand) is
     # left to the nearest free posture within this many rad per joint before the path search;
     # 0: such a start has no path.
     start_escape_radius: float = 0.2
-    path_speed_fraction: float = 0.3
+    path_speed_fraction: float = 0.3  # the planned path's speed, a fraction of the Panda's limits
     ik_position_tolerance: float = 0.001  # m per axis
     ik_orientation_tolerance_deg: float = 2.0
     # On joint-space moves and the approach, the controller tracks the planned postures in full
@@ -208,6 +214,7 @@ class PlannerParams:
                 "pull_probe_time",
                 "retry_pull_force_scale",
                 "voxel_size",
+                "search_budget",
                 "planning_timeout",
                 "path_speed_fraction",
                 "ik_position_tolerance",
@@ -462,6 +469,7 @@ class GraspPlanner(LeafSystem):
                         q_from,
                         q_pregrasp,
                         timeout_s=self._params.planning_timeout,
+                        search_budget=self._params.search_budget,
                         start_escape_radius=self._params.start_escape_radius,
                     )
                 if isinstance(path, str):

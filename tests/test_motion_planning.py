@@ -1,9 +1,12 @@
 """Joint paths around voxel obstacles (OMPL RRT-Connect over Drake's checker) and their timing."""
 
+import time
+
 import numpy as np
 import pytest
 
 from aograsp_drake.motion_planning import (
+    DEFAULT_SEARCH_BUDGET,
     GOAL_IN_COLLISION,
     PLANNING_TIMEOUT,
     START_IN_COLLISION,
@@ -64,6 +67,39 @@ def test_a_query_gives_the_same_path_whatever_was_planned_before(world):
     np.testing.assert_array_equal(first.waypoints, again.waypoints)
     assert first.raw_waypoints == again.raw_waypoints
     assert not np.array_equal(first.waypoints, other_seed.waypoints)
+
+
+class _LoadedWorld:
+    """The test world with every check slowed down, as on a machine busy with other work."""
+
+    def __init__(self, world, delay_s):
+        self._world, self._delay_s = world, delay_s
+
+    def __getattr__(self, name):
+        return getattr(self._world, name)
+
+    def config_free(self, q):
+        time.sleep(self._delay_s)
+        return self._world.config_free(q)
+
+    def edge_free(self, q_a, q_b):
+        time.sleep(self._delay_s)
+        return self._world.edge_free(q_a, q_b)
+
+
+def test_the_search_stops_on_its_work_not_on_the_clock(world):
+    """A rerun on a loaded machine plans the same path: the searches are bounded by checked
+    postures, and the clock only caps them."""
+    fast = plan_joint_path(world, Q_START, Q_GOAL, timeout_s=60.0, seed=0)
+    loaded = plan_joint_path(_LoadedWorld(world, 2e-4), Q_START, Q_GOAL, timeout_s=60.0, seed=0)
+    assert isinstance(fast, JointPath) and isinstance(loaded, JointPath)
+    assert 0 < fast.search_checks == loaded.search_checks <= DEFAULT_SEARCH_BUDGET
+    np.testing.assert_array_equal(fast.waypoints, loaded.waypoints)
+    assert loaded.planning_time_s > fast.planning_time_s
+    # Too small a budget for one connection is a time-out, however long the clock allows.
+    assert plan_joint_path(world, Q_START, Q_GOAL, timeout_s=60.0, search_budget=20) == PLANNING_TIMEOUT
+    with pytest.raises(ValueError, match="search_budget must be positive"):
+        plan_joint_path(world, Q_START, Q_GOAL, search_budget=0)
 
 
 def test_free_straight_segment_is_taken_as_is(world):

@@ -407,13 +407,31 @@ def test_a_settled_pull_that_stalls_goes_on_harder_once():
     assert _command(planner, context).damping_G[5] == pytest.approx(1.5 * before.damping_G[5])
 
 
-@pytest.mark.parametrize("opening, slipped", [(0.0027, False), (0.0010, True)])
+@pytest.mark.parametrize("opening, missed", [(0.0027, False), (0.0010, True)])
+def test_a_close_on_a_thin_flap_is_not_missed(opening, missed):
+    """A close that stalls with the pads 2.7 mm apart holds a thin flap (a 3 mm cardboard flap
+    squeezed) and goes on to the pull; at 1 mm (the fingers' stop) it closed on nothing."""
+    planner, home = _planner_at_home()
+    context = _pulling_context(planner, home, phase=Phase.CLOSE, phase_start=0.0)
+    travel = (MAX_OPENING - opening) / 2
+    planner.GetInputPort("gripper.state").FixValue(context, np.array([travel, travel, 0.0, 0.0]))
+    Simulator(planner, context).AdvanceTo(planner.params().close_min_time + 0.1)
+    plan = planner.GetOutputPort("plan").Eval(context)
+    if missed:
+        assert plan.attempts == [(-1, Outcome.MISSED)]
+    else:
+        assert not plan.attempts and plan.phase == Phase.ACTUATE
+        assert plan.close_opening == pytest.approx(opening)
+
+
+@pytest.mark.parametrize("opening, slipped", [(0.0018, False), (0.0010, True)])
 def test_a_thin_part_squeezed_in_the_pull_has_not_slipped(opening, slipped):
-    """With attempts left, the pull ends `slipped` when the pads close up: a 3 mm flap that the
-    close ended on at 4 mm and the pull squeezes to 2.7 mm (below missed_opening) still holds;
-    the pads closed to 1 mm (the fingers' stop) have lost it."""
+    """With attempts left, the pull ends `slipped` when the pads close up: a thin flap that the
+    close ended on at 2.5 mm and the pull squeezes to 1.8 mm (below missed_opening, 2 mm) still
+    holds; the pads closed to 1 mm (the fingers' stop) have lost it."""
     planner, home = _planner_at_home(max_attempts=3)
-    context = _pulling_context(planner, home, close_opening=0.004)
+    assert planner.params().missed_opening == 0.002
+    context = _pulling_context(planner, home, close_opening=0.0025)
     travel = (MAX_OPENING - opening) / 2
     planner.GetInputPort("gripper.state").FixValue(context, np.array([travel, travel, 0.0, 0.0]))
     Simulator(planner, context).AdvanceTo(0.1)
