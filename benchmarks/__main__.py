@@ -217,7 +217,7 @@ def episode_rows(r):
 
 
 def planning_rows(r):
-    plain, cloud = r["floor_and_support"], r["cloud_obstacles"]
+    plain, cloud = r["medians"]["floor_and_support"], r["medians"]["cloud_obstacles"]
     return [
         Row(
             "planning per attempt, perceived scene as obstacles",
@@ -321,7 +321,9 @@ BENCHMARKS = {
         env={"DATAGEN_SPEED_UNITS": "0"},
     ),
     "planning": Benchmark(
-        "collision-aware planning (planning_speed.py)", script("planning_speed.py", [], []), planning_rows
+        "collision-aware planning (planning_speed.py)",
+        script("planning_speed.py", [], ["--repeats", "1"]),
+        planning_rows,
     ),
     "episode": Benchmark(
         "full episode (episode_speed.py)", script("episode_speed.py", [], []), episode_rows, note=episode_note
