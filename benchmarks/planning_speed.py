@@ -7,7 +7,7 @@ with the perceived scene as obstacles (`planner.cloud_obstacles`, the default) a
 "Planning" is the wall time the planner spends choosing a proposal: voxels into the collision
 world, each candidate's IK and checks, the path search (`planning_time_s` of the summary).
 The two settings run in turn, `--repeats` times, and each column is the median over its runs:
-one run of each on this noisy machine moved the ratio of real-time factors from 0.68 to 0.82.
+single runs of each on this noisy machine gave ratios of real-time factors from 0.68 to 1.30.
 """
 
 import argparse
