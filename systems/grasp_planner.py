@@ -675,8 +675,8 @@ class GraspPlanner(LeafSystem):
     def _pads_closed_up(self, context, plan: PlanState) -> bool:
         """Whether the pads have closed up during the pull, the part slipped out (`slipped`): below
         missed_opening and to less than half the opening at which the close ended, so that a part
-        thinner than missed_opening, which the pads squeeze a little further, still holds (a 3 mm
-        box flap closed on at 4 mm is pulled at 2.7 mm)."""
+        thinner than missed_opening, which the pads squeeze a little further, still holds (a flap
+        closed on at 2.5 mm and pulled at 1.8 mm; a part lost lets the pads close to 1.0 mm)."""
         gripper = self._gripper_state.Eval(context)
         opening = opening_from_travel(gripper[0], gripper[1])
         return opening < min(self._params.missed_opening, 0.5 * plan.close_opening)

@@ -14,7 +14,7 @@ from pydrake.systems.analysis import Simulator
 from test_grasp_planner import ALONE, _fixed_inputs
 
 from aograsp_drake.diagram import MakeEpisodeDiagram
-from aograsp_drake.gripper_geometry import MAX_OPENING
+from aograsp_drake.gripper_model import travel_from_opening
 from aograsp_drake.plant_assembly import MakeArmControllerPlant
 from aograsp_drake.scenario import Scenario
 from aograsp_drake.systems.grasp_planner import GraspPlanner, Phase, PlanState, in_plane_directions_G
@@ -407,14 +407,19 @@ def test_a_settled_pull_that_stalls_goes_on_harder_once():
     assert _command(planner, context).damping_G[5] == pytest.approx(1.5 * before.damping_G[5])
 
 
+def _pads_apart(planner, context, opening: float) -> None:
+    """The gripper still, its pads `opening` metres apart."""
+    travel = travel_from_opening(opening)
+    planner.GetInputPort("gripper.state").FixValue(context, np.array([travel, travel, 0.0, 0.0]))
+
+
 @pytest.mark.parametrize("opening, missed", [(0.0027, False), (0.0010, True)])
 def test_a_close_on_a_thin_flap_is_not_missed(opening, missed):
     """A close that stalls with the pads 2.7 mm apart holds a thin flap (a 3 mm cardboard flap
     squeezed) and goes on to the pull; at 1 mm (the fingers' stop) it closed on nothing."""
     planner, home = _planner_at_home()
     context = _pulling_context(planner, home, phase=Phase.CLOSE, phase_start=0.0)
-    travel = (MAX_OPENING - opening) / 2
-    planner.GetInputPort("gripper.state").FixValue(context, np.array([travel, travel, 0.0, 0.0]))
+    _pads_apart(planner, context, opening)
     Simulator(planner, context).AdvanceTo(planner.params().close_min_time + 0.1)
     plan = planner.GetOutputPort("plan").Eval(context)
     if missed:
@@ -432,8 +437,7 @@ def test_a_thin_part_squeezed_in_the_pull_has_not_slipped(opening, slipped):
     planner, home = _planner_at_home(max_attempts=3)
     assert planner.params().missed_opening == 0.002
     context = _pulling_context(planner, home, close_opening=0.0025)
-    travel = (MAX_OPENING - opening) / 2
-    planner.GetInputPort("gripper.state").FixValue(context, np.array([travel, travel, 0.0, 0.0]))
+    _pads_apart(planner, context, opening)
     Simulator(planner, context).AdvanceTo(0.1)
     plan = planner.GetOutputPort("plan").Eval(context)
     if slipped:
